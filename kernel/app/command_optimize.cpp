@@ -1,0 +1,46 @@
+// skillforge optimize CONFIG [--seed N] [--out DIR]
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "commands.hpp"
+#include "optimize_job.hpp"
+
+namespace skillforge::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onInterrupt(int) { g_stop = true; }
+
+}  // namespace
+
+void addOptimizeCommand(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
+  struct Args {
+    std::string config, out;
+    std::uint64_t seed = 0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("CONFIG", args->config, "the config file")->required();
+  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
+  cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
+  cmd->callback([args, seed, &exit_code] {
+    kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
+    kernel::OptimizeOverrides overrides;
+    if (seed->count()) overrides.seed = args->seed;
+    kernel::OptimizeJob job(args->config, registry, overrides);
+    const std::filesystem::path dir =
+        args->out.empty() ? job.defaultRunDirectory() : std::filesystem::path(args->out);
+
+    // Ctrl-C ends the run after the batch in flight, with its files written.
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    const kernel::OptimizeOutcome outcome = job.run(dir, std::cout, &g_stop);
+    std::cout << "stopped: " << outcome.stop_reason << " after " << outcome.evaluations << " evaluations\n";
+    if (outcome.found_any) std::cout << "best fitness: " << outcome.best_fitness << '\n';
+    std::cout << "run directory: " << outcome.run_dir.string() << '\n';
+    exit_code = outcome.stop_reason == "interrupted" ? 130 : 0;
+  });
+}
+
+}  // namespace skillforge::cli

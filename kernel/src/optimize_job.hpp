@@ -1,0 +1,68 @@
+// `skillforge optimize`: one optimization run, from a config to a run directory.
+//
+// Construction reads and checks the whole config and creates every plugin it names, so that
+// `skillforge check` and the start of `optimize` find the same bad input before any work.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "benchmark_problem.hpp"
+#include "plugin_registry.hpp"
+#include "plugin_selection.hpp"
+#include "skillforge/executor.hpp"
+#include "skillforge/optimizer.hpp"
+
+namespace skillforge::kernel {
+
+struct OptimizeOverrides {
+  std::optional<std::uint64_t> seed;  // --seed
+};
+
+struct OptimizeOutcome {
+  std::filesystem::path run_dir;
+  std::uint64_t evaluations = 0;
+  bool found_any = false;
+  double best_fitness = 0;
+  std::string stop_reason;
+};
+
+class OptimizeJob {
+ public:
+  // The settings an optimize config may have at its top level.
+  static SettingsSchema schema();
+
+  // Throws InputError for anything wrong in the config or its plugins.
+  OptimizeJob(const std::filesystem::path& config_file, PluginRegistry& registry,
+              const OptimizeOverrides& overrides);
+  ~OptimizeJob();
+
+  std::uint64_t seed() const { return seed_; }
+  const std::string& name() const { return name_; }
+  // <output>/<name>/seed<seed>-<UTC time>
+  std::filesystem::path defaultRunDirectory() const;
+
+  // Runs to the budget (or until the optimizer is done, or `stop` is set) and leaves its files
+  // in run_dir. On an error the files so far are kept and the summary says why it stopped;
+  // the error is then rethrown.
+  OptimizeOutcome run(const std::filesystem::path& run_dir, std::ostream& log,
+                      const std::atomic<bool>* stop = nullptr);
+
+ private:
+  std::filesystem::path config_file_;
+  std::string name_;
+  std::uint64_t seed_ = 0;
+  std::string output_;
+  std::uint64_t max_evaluations_ = 0, max_iterations_ = 0;
+  std::unique_ptr<BenchmarkProblem> problem_;
+  SelectedPlugin algorithm_, executor_;
+  std::unique_ptr<Optimizer> optimizer_;
+  std::unique_ptr<Executor> executor_instance_;
+};
+
+}  // namespace skillforge::kernel

@@ -1,0 +1,52 @@
+// The one place where an exception out of plugin code becomes a kernel error naming the plugin.
+#pragma once
+
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "plugin_library.hpp"
+#include "skillforge/error.hpp"
+
+namespace skillforge::kernel {
+
+// Runs `call` (a call into plugin `who`), keeping the category of a SkillForge error and
+// naming the plugin in the message.
+template <typename Call>
+auto callPlugin(const std::string& who, const char* function, Call&& call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const InputError& e) {
+    throw InputError(who + ": " + e.what());
+  } catch (const RuntimeError& e) {
+    throw RuntimeError(who + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw RuntimeError(who + " failed in " + function + "(): " + e.what());
+  } catch (...) {
+    throw RuntimeError(who + " failed in " + function + "(): unknown exception");
+  }
+}
+
+// Calls the plugin's factory `symbol` and returns the object it made, owning a reference to
+// the library so the library outlives it.
+template <typename Interface, typename Context>
+std::shared_ptr<Interface> createFromPlugin(const PluginLibrary& plugin, const char* symbol,
+                                            const Context& context) {
+  using Factory = Interface* (*)(const Context&, FactoryError&) noexcept;
+  auto factory = reinterpret_cast<Factory>(plugin.symbol(symbol));
+  if (!factory)
+    throw InputError(plugin.file().string() + ": a " + toString(plugin.info().kind) +
+                     " plugin must export " + symbol + "; build it with its kind's SKILLFORGE_*_PLUGIN macro");
+  FactoryError error;
+  Interface* made = factory(context, error);
+  if (!made || error.failed) {
+    const std::string message = plugin.label() + ": " +
+                                (error.message.empty() ? "its factory returned nothing" : error.message);
+    if (error.bad_input) throw InputError(message);
+    throw RuntimeError(message);
+  }
+  auto library = plugin.keepAlive();
+  return std::shared_ptr<Interface>(made, [library](Interface* object) { delete object; });
+}
+
+}  // namespace skillforge::kernel

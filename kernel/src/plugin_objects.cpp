@@ -1,0 +1,101 @@
+#include "plugin_objects.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "plugin_call.hpp"
+
+namespace skillforge::kernel {
+namespace {
+
+class CheckedOptimizer final : public Optimizer {
+ public:
+  CheckedOptimizer(std::shared_ptr<Optimizer> inner, std::string who, const SearchSpace& space)
+      : inner_(std::move(inner)), who_(std::move(who)), space_(space) {}
+
+  std::vector<ParameterVector> ask() override {
+    auto batch = callPlugin(who_, "ask", [&] { return inner_->ask(); });
+    if (batch.empty()) throw RuntimeError(who_ + ": ask() returned no candidates");
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const ParameterVector& x = batch[k];
+      if (x.size() != space_.size())
+        throw RuntimeError(who_ + ": ask() returned a candidate of " + std::to_string(x.size()) +
+                           " values for a problem of " + std::to_string(space_.size()) + " parameters");
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto& p = space_[i];
+        const double slack = 1e-9 * std::max(1.0, p.upper - p.lower);
+        if (!std::isfinite(x[i]) || x[i] < p.lower - slack || x[i] > p.upper + slack) {
+          std::ostringstream out;
+          out << who_ << ": ask() returned " << x[i] << " for '" << p.name << "', outside its bounds ["
+              << p.lower << ", " << p.upper << "]";
+          throw RuntimeError(out.str());
+        }
+      }
+    }
+    return batch;
+  }
+
+  void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    callPlugin(who_, "tell", [&] { inner_->tell(candidates, fitness); });
+  }
+  bool done() const override { return callPlugin(who_, "done", [&] { return inner_->done(); }); }
+  std::string status() const override {
+    return callPlugin(who_, "status", [&] { return inner_->status(); });
+  }
+
+ private:
+  std::shared_ptr<Optimizer> inner_;
+  std::string who_;
+  SearchSpace space_;
+};
+
+class CheckedExecutor final : public Executor {
+ public:
+  CheckedExecutor(std::shared_ptr<Executor> inner, std::string who)
+      : inner_(std::move(inner)), who_(std::move(who)) {}
+
+  void open(const WorkerFactory& make_worker) override {
+    callPlugin(who_, "open", [&] { inner_->open(make_worker); });
+  }
+  bool isController() const override {
+    return callPlugin(who_, "isController", [&] { return inner_->isController(); });
+  }
+  std::vector<Evaluation> evaluate(const std::vector<ParameterVector>& batch, std::uint64_t first_id) override {
+    // Workers are kernel code: their SkillForge errors pass through as they are.
+    std::vector<Evaluation> out;
+    try {
+      out = inner_->evaluate(batch, first_id);
+    } catch (const InputError&) {
+      throw;
+    } catch (const RuntimeError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw RuntimeError(who_ + " failed in evaluate(): " + e.what());
+    }
+    if (out.size() != batch.size())
+      throw RuntimeError(who_ + ": evaluate() returned " + std::to_string(out.size()) +
+                         " evaluations for " + std::to_string(batch.size()) + " candidates");
+    return out;
+  }
+  void close() override {
+    callPlugin(who_, "close", [&] { inner_->close(); });
+  }
+
+ private:
+  std::shared_ptr<Executor> inner_;
+  std::string who_;
+};
+
+}  // namespace
+
+std::unique_ptr<Optimizer> makeOptimizer(const PluginLibrary& plugin, const OptimizerContext& context) {
+  auto made = createFromPlugin<Optimizer>(plugin, "skillforge_create_optimizer", context);
+  return std::make_unique<CheckedOptimizer>(std::move(made), plugin.label(), context.space);
+}
+
+std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const ExecutorContext& context) {
+  auto made = createFromPlugin<Executor>(plugin, "skillforge_create_executor", context);
+  return std::make_unique<CheckedExecutor>(std::move(made), plugin.label());
+}
+
+}  // namespace skillforge::kernel

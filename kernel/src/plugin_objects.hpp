@@ -1,0 +1,20 @@
+// Making objects from plugins. What the kernel gets back is a kernel-side wrapper that
+//  - keeps the plugin's library loaded for as long as the object lives, and
+//  - turns any exception escaping a call into the plugin into an error that names the plugin,
+//    and checks the plugin kept its side of the interface (a candidate of the right size,
+//    inside the bounds; one evaluation per candidate).
+#pragma once
+
+#include <memory>
+
+#include "plugin_library.hpp"
+#include "skillforge/executor.hpp"
+#include "skillforge/optimizer.hpp"
+
+namespace skillforge::kernel {
+
+// Each throws InputError (bad settings) or RuntimeError (anything else) naming the plugin.
+std::unique_ptr<Optimizer> makeOptimizer(const PluginLibrary& plugin, const OptimizerContext& context);
+std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const ExecutorContext& context);
+
+}  // namespace skillforge::kernel

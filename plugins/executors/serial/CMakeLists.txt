@@ -1,0 +1,1 @@
+skillforge_add_plugin(serial KIND executor SOURCES serial_executor.cpp)

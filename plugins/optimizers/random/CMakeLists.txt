@@ -1,0 +1,1 @@
+skillforge_add_plugin(random KIND optimizer SOURCES random_search.cpp)

@@ -1,0 +1,37 @@
+// A physics world with one NAO and a ball, stepped one 20 ms agent cycle at a time.
+// Each worker owns its own instance; instances share nothing.
+#pragma once
+
+#include <cstdint>
+
+#include "skillforge/settings.hpp"
+#include "skillforge/version.hpp"
+#include "skillforge/world.hpp"
+
+namespace skillforge {
+
+struct SimulatorContext {
+  const Settings& settings;
+  std::uint64_t seed;  // for optional sensor and beam noise
+};
+
+class SKILLFORGE_EXPORT Simulator {
+ public:
+  virtual ~Simulator() = default;
+
+  // Back to the initial state: the NAO standing with all joints at 0, the ball at rest.
+  virtual void reset() = 0;
+  // Move the agent to (x, y) facing heading_deg, at any time (no play-mode restriction).
+  virtual void beamAgent(double x_m, double y_m, double heading_deg) = 0;
+  // Put the ball anywhere, with a velocity.
+  virtual void placeBall(const Vec3& position_m, const Vec3& velocity_m_s) = 0;
+  // Advance one agent cycle with these joint speed commands (rad/s, clamped by the simulator).
+  // Throws RuntimeError when the simulation diverges.
+  virtual const Perception& step(const JointVelocities& command) = 0;
+  virtual const Perception& perception() const = 0;
+  virtual GroundTruth groundTruth() const = 0;
+  // Seconds per step() (SimSpark: 0.02).
+  virtual double cycle_s() const { return 0.02; }
+};
+
+}  // namespace skillforge

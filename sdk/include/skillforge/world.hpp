@@ -1,0 +1,46 @@
+// What a simulator tells the agent each cycle (perception) and what it tells the experimenter
+// (ground truth). Field coordinates: x forward toward the opponent goal, y to the left, z up,
+// metres; headings in degrees, counter-clockwise from +x.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "skillforge/joints.hpp"
+
+namespace skillforge {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+struct FootPressure {
+  bool in_contact = false;
+  Vec3 point_m;   // centre of pressure, foot frame
+  Vec3 force_n;   // total contact force
+};
+
+// What an agent perceives in one 20 ms cycle (SimSpark's perceptors).
+struct Perception {
+  double time_s = 0;
+  JointAngles joint_angle_deg{};
+  Vec3 gyro_deg_s;       // torso angular velocity
+  Vec3 accel_m_s2;       // torso accelerometer
+  FootPressure left_foot;
+  FootPressure right_foot;
+};
+
+// What the experimenter knows that the agent does not.
+struct GroundTruth {
+  Vec3 torso_position_m;
+  double torso_heading_deg = 0;   // yaw of the torso's forward axis
+  Vec3 torso_up;                  // the torso's up axis in field coordinates (z < 0.6: fallen)
+  Vec3 ball_position_m;
+  Vec3 ball_velocity_m_s;
+  bool fallen = false;            // torso up z < 0.6 or torso height < 0.25 m
+};
+
+// Target angular velocity per joint for one cycle, rad/s (SimSpark's hinge effectors).
+using JointVelocities = std::array<double, kJointCount>;
+
+}  // namespace skillforge

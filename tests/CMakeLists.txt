@@ -1,0 +1,47 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Fixture plugins, broken in the ways a user's plugin can be, in a folder of their own.
+set(SKILLFORGE_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
+function(add_fixture_plugin file_name source)
+  add_library(fixture_${file_name} MODULE fixtures/plugins/${source})
+  target_link_libraries(fixture_${file_name} PRIVATE SkillForge::sdk)
+  set_target_properties(fixture_${file_name} PROPERTIES PREFIX "" OUTPUT_NAME ${file_name}
+                        LIBRARY_OUTPUT_DIRECTORY ${SKILLFORGE_FIXTURE_PLUGIN_DIR})
+endfunction()
+# Deliberately without --no-undefined: the kernel must catch what the linker was not asked to.
+add_fixture_plugin(skillforge_optimizer_unresolved unresolved_symbol.cpp)
+add_fixture_plugin(skillforge_optimizer_other_abi other_abi.cpp)
+add_fixture_plugin(skillforge_optimizer_other_compiler other_compiler.cpp)
+add_fixture_plugin(skillforge_optimizer_not_a_plugin no_entry_points.cpp)
+add_fixture_plugin(skillforge_optimizer_misbehaving misbehaving_optimizer.cpp)
+set(fixture_targets fixture_skillforge_optimizer_unresolved fixture_skillforge_optimizer_other_abi
+    fixture_skillforge_optimizer_other_compiler fixture_skillforge_optimizer_not_a_plugin
+    fixture_skillforge_optimizer_misbehaving)
+
+set(SKILLFORGE_TEST_TEMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+configure_file(support/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
+
+add_executable(skillforge_tests
+  sdk/random_test.cpp
+  sdk/settings_test.cpp
+  kernel/benchmark_problem_test.cpp
+  kernel/config_file_test.cpp
+  kernel/nearest_name_test.cpp
+  kernel/svg_chart_test.cpp
+  cli/bad_config_test.cpp
+  cli/bad_plugin_test.cpp
+  cli/optimize_command_test.cpp
+  cli/plugins_command_test.cpp)
+target_include_directories(skillforge_tests PRIVATE support cli ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(skillforge_tests PRIVATE skillforge_kernel GTest::gtest_main)
+target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>")
+add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial ${fixture_targets})
+gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_test(NAME structure.include_boundaries
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/structure/include_boundaries.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME examples.third_party_optimizer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/third_party_optimizer.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/third_party)
+set_tests_properties(examples.third_party_optimizer PROPERTIES TIMEOUT 600)

@@ -1,0 +1,85 @@
+// Bad configs: one line naming file:line and what is wrong, exit 2.
+#include <gtest/gtest.h>
+
+#include "cli_expect.hpp"
+
+using namespace skillforge::test;
+
+class BadConfig : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = freshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::string cfg(const std::string& text) { return writeConfig(dir, "run.cfg", text); }
+  const std::string good_rest =
+      "problem = { function = \"sphere\"; dimension = 3; };\n"
+      "algorithm = { name = \"random\"; };\n";
+};
+
+TEST_F(BadConfig, AGoodConfigChecksOk) {
+  const auto r = runSkillforge("check " + cfg(good_rest));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("run.cfg: ok"), std::string::npos);
+}
+
+TEST_F(BadConfig, MissingFile) {
+  const auto r = runSkillforge("check " + (dir / "absent.cfg").string());
+  expectOneLineError(r, 2, {"absent.cfg: cannot read the config file"});
+}
+
+TEST_F(BadConfig, SyntaxErrorHasFileAndLine) {
+  const auto r = runSkillforge("check " + cfg(good_rest + "budget = { evaluations = 10 }\nseed = ;\n"));
+  expectOneLineError(r, 2, {"run.cfg:4: syntax error"});
+}
+
+TEST_F(BadConfig, WrongTypeOfAKernelSetting) {
+  const auto r = runSkillforge("check " + cfg(good_rest + "seed = \"seven\";\n"));
+  expectOneLineError(r, 2, {"run.cfg:3: 'seed' must be an integer, not a string"});
+}
+
+TEST_F(BadConfig, WrongTypeOfAPluginSetting) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; };\n"
+                                              "algorithm = { name = \"random\"; batch = true; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2: 'algorithm.batch' must be an integer, not a boolean"});
+}
+
+TEST_F(BadConfig, UnknownTopLevelKeySuggestsTheNearest) {
+  const auto r = runSkillforge("check " + cfg(good_rest + "sed = 3;\n"));
+  expectOneLineError(r, 2, {"run.cfg:3: unknown setting 'sed' for an optimize config; did you mean 'seed'?"});
+}
+
+TEST_F(BadConfig, UnknownPluginKeySuggestsTheNearest) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; };\n"
+                                              "algorithm = { name = \"random\"; bacth = 4; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2: unknown setting 'algorithm.bacth' for optimizer 'random'; did you mean 'batch'?"});
+}
+
+TEST_F(BadConfig, UnknownProblemKey) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimensions = 3; };\n"
+                                              "algorithm = { name = \"random\"; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:1: unknown setting 'problem.dimensions'", "did you mean 'dimension'?"});
+}
+
+TEST_F(BadConfig, MissingRequiredGroup) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; };\n"));
+  expectOneLineError(r, 2, {"an optimize config needs 'algorithm'"});
+}
+
+TEST_F(BadConfig, PluginGroupWithoutName) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; };\nalgorithm = { batch = 3; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2: 'algorithm' needs name = \"...\""});
+}
+
+TEST_F(BadConfig, OutOfRangeNumber) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 0; };\n"
+                                              "algorithm = { name = \"random\"; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:1: 'problem.dimension' is 0, outside [1, 10000]"});
+}
+
+TEST_F(BadConfig, UnknownBenchmarkFunction) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"spere\"; };\nalgorithm = { name = \"random\"; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:1: unknown benchmark function 'spere'; did you mean 'sphere'?"});
+}
+
+TEST_F(BadConfig, UnlimitedBudgetIsRefused) {
+  const auto r = runSkillforge("check " + cfg(good_rest + "budget = { evaluations = 0; };\n"));
+  expectOneLineError(r, 2, {"the budget has no limit"});
+}

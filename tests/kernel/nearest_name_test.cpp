@@ -1,0 +1,17 @@
+#include <gtest/gtest.h>
+
+#include "nearest_name.hpp"
+
+using skillforge::kernel::nearestName;
+
+TEST(NearestName, FindsTyposIgnoringCase) {
+  const std::vector<std::string> keys{"popSize", "nElite", "pMutate", "pCrossover"};
+  EXPECT_EQ(nearestName("popsize", keys), "popSize");
+  EXPECT_EQ(nearestName("pMutat", keys), "pMutate");
+  EXPECT_EQ(nearestName("nElites", keys), "nElite");
+}
+
+TEST(NearestName, SuggestsNothingForAnotherWord) {
+  EXPECT_EQ(nearestName("temperature", {"popSize", "nElite"}), "");
+  EXPECT_EQ(nearestName("x", {}), "");
+}
