@@ -32,11 +32,16 @@ add_executable(skillforge_tests
   cli/bad_config_test.cpp
   cli/bad_plugin_test.cpp
   cli/optimize_command_test.cpp
-  cli/plugins_command_test.cpp)
-target_include_directories(skillforge_tests PRIVATE support cli ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  cli/plugins_command_test.cpp
+  skills/bad_behaviour_test.cpp
+  skills/slot_model_test.cpp
+  skills/step_cpg_model_test.cpp
+  behaviours/shipped_behaviours_test.cpp)
+target_include_directories(skillforge_tests PRIVATE support cli skills ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(skillforge_tests PRIVATE skillforge_kernel GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>")
-add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial ${fixture_targets})
+add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
+                 skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME structure.include_boundaries

@@ -86,7 +86,65 @@ class CheckedExecutor final : public Executor {
   std::string who_;
 };
 
+class CheckedSkill final : public Skill {
+ public:
+  CheckedSkill(std::unique_ptr<Skill> inner, std::string who, std::shared_ptr<const void> library)
+      : inner_(std::move(inner)), who_(std::move(who)), library_(std::move(library)) {}
+  ~CheckedSkill() override { inner_.reset(); }  // before the library it came from
+
+  std::string name() const override { return callPlugin(who_, "name", [&] { return inner_->name(); }); }
+  void start(const Perception& now) override { callPlugin(who_, "start", [&] { inner_->start(now); }); }
+  JointTargets execute(const Perception& now) override {
+    return callPlugin(who_, "execute", [&] { return inner_->execute(now); });
+  }
+  bool finished() const override { return callPlugin(who_, "finished", [&] { return inner_->finished(); }); }
+  void stop() override { callPlugin(who_, "stop", [&] { inner_->stop(); }); }
+
+ private:
+  std::unique_ptr<Skill> inner_;
+  std::string who_;
+  std::shared_ptr<const void> library_;
+};
+
+class CheckedSkillModel final : public SkillModel {
+ public:
+  CheckedSkillModel(std::shared_ptr<SkillModel> inner, std::string who, std::shared_ptr<const void> library)
+      : inner_(std::move(inner)), who_(std::move(who)), library_(std::move(library)) {}
+
+  std::string behaviourName() const override {
+    return callPlugin(who_, "behaviourName", [&] { return inner_->behaviourName(); });
+  }
+  const SearchSpace& parameters() const override {
+    return callPlugin(who_, "parameters", [&]() -> const SearchSpace& { return inner_->parameters(); });
+  }
+  std::unique_ptr<Skill> build(const ParameterVector& values) const override {
+    checkSize(values);
+    auto skill = callPlugin(who_, "build", [&] { return inner_->build(values); });
+    if (!skill) throw RuntimeError(who_ + ": build() returned no skill");
+    return std::make_unique<CheckedSkill>(std::move(skill), who_, library_);
+  }
+  std::string toXml(const ParameterVector& values) const override {
+    checkSize(values);
+    return callPlugin(who_, "toXml", [&] { return inner_->toXml(values); });
+  }
+
+ private:
+  void checkSize(const ParameterVector& values) const {
+    if (values.size() != parameters().size())
+      throw RuntimeError(who_ + ": " + std::to_string(values.size()) + " values for a behaviour of " +
+                         std::to_string(parameters().size()) + " parameters");
+  }
+  std::shared_ptr<SkillModel> inner_;
+  std::string who_;
+  std::shared_ptr<const void> library_;
+};
+
 }  // namespace
+
+std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context) {
+  auto made = createFromPlugin<SkillModel>(plugin, "skillforge_create_skill", context);
+  return std::make_unique<CheckedSkillModel>(std::move(made), plugin.label(), plugin.keepAlive());
+}
 
 std::unique_ptr<Optimizer> makeOptimizer(const PluginLibrary& plugin, const OptimizerContext& context) {
   auto made = createFromPlugin<Optimizer>(plugin, "skillforge_create_optimizer", context);

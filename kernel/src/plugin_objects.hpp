@@ -10,11 +10,14 @@
 #include "plugin_library.hpp"
 #include "skillforge/executor.hpp"
 #include "skillforge/optimizer.hpp"
+#include "skillforge/skill.hpp"
 
 namespace skillforge::kernel {
 
 // Each throws InputError (bad settings) or RuntimeError (anything else) naming the plugin.
 std::unique_ptr<Optimizer> makeOptimizer(const PluginLibrary& plugin, const OptimizerContext& context);
 std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const ExecutorContext& context);
+// The skills it builds also keep the library loaded and name the plugin in their errors.
+std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context);
 
 }  // namespace skillforge::kernel

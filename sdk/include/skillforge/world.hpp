@@ -10,6 +10,9 @@
 
 namespace skillforge {
 
+// One agent cycle, as on SimSpark: an agent perceives and acts every 20 ms.
+inline constexpr double kAgentCycle_s = 0.02;
+
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 };

@@ -1,0 +1,14 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- A stable standing pose: knees slightly bent (hip +20, knee -40, ankle +20 keeps the soles
+     flat), arms down at the sides. The start and end pose of the kicks. -->
+<behavior name="Stand" type="SlotBehavior">
+  <slot name="stand" delta="0.6">
+    <move id="llj3" angle="20"/>  <move id="rlj3" angle="20"/>
+    <move id="llj4" angle="-40"/> <move id="rlj4" angle="-40"/>
+    <move id="llj5" angle="20"/>  <move id="rlj5" angle="20"/>
+    <move id="llj2" angle="0"/>   <move id="rlj2" angle="0"/>
+    <move id="llj6" angle="0"/>   <move id="rlj6" angle="0"/>
+    <move id="laj1" angle="-90"/> <move id="raj1" angle="-90"/>
+    <move id="laj2" angle="10"/>  <move id="raj2" angle="-10"/>
+  </slot>
+</behavior>
