@@ -7,7 +7,7 @@ using namespace skillforge::test;
 
 class BadConfig : public ::testing::Test {
  protected:
-  std::filesystem::path dir = freshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::path dir = testDir();
   std::string cfg(const std::string& text) { return writeConfig(dir, "run.cfg", text); }
   const std::string good_rest =
       "problem = { function = \"sphere\"; dimension = 3; };\n"

@@ -21,7 +21,7 @@ std::string config(const std::string& algorithm, const std::string& extra = "") 
 
 class BadPlugin : public ::testing::Test {
  protected:
-  fs::path dir = freshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir = testDir();
   std::string cfg(const std::string& text) { return writeConfig(dir, "run.cfg", text); }
 };
 

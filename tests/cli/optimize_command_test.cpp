@@ -8,7 +8,7 @@ namespace fs = std::filesystem;
 
 class OptimizeCommand : public ::testing::Test {
  protected:
-  fs::path dir = freshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir = testDir();
   std::string config = writeConfig(dir, "run.cfg",
                                    "name = \"sphere-test\";\nseed = 5;\n"
                                    "problem = { function = \"sphere\"; dimension = 4; shift = true; start = 4.5; noiseSigma = 0.01; };\n"

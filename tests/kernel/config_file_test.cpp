@@ -27,7 +27,7 @@ const SettingsSchema kSchema = {
 
 class ConfigFile : public ::testing::Test {
  protected:
-  std::filesystem::path dir = test::freshTempDir("config_file");
+  std::filesystem::path dir = test::testDir();
   std::string write(const std::string& text) { return test::writeConfig(dir, "c.cfg", text); }
 };
 

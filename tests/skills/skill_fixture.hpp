@@ -18,7 +18,7 @@ namespace skillforge::test {
 
 class SkillModelTest : public ::testing::Test {
  protected:
-  std::filesystem::path dir = freshTempDir(std::string("skills_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::path dir = testDir();
   kernel::PluginRegistry registry{{kPluginDir}};
   Settings settings;
 

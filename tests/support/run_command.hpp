@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,6 +32,13 @@ inline std::filesystem::path freshTempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// A fresh folder for the running test alone: ctest runs tests as parallel processes, so no two
+// tests may share one.
+inline std::filesystem::path testDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return freshTempDir(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 // `env` is prepended to the command line ("SKILLFORGE_PLUGIN_PATH=/x").
