@@ -12,6 +12,7 @@
 
 #include "behaviour_xml.hpp"
 #include "trajectory.hpp"
+#include "timed_segments.hpp"
 #include "tunable_fields.hpp"
 
 namespace {
@@ -187,28 +188,12 @@ class SlotModel final : public SkillModel {
   }
 
   static std::vector<skills::TunableField> fields(const Behaviour& b) {
-    std::vector<skills::TunableField> out;
-    for (std::size_t k = 0; k < b.slots.size(); ++k) {
-      const Slot& slot = b.slots[k];
-      out.push_back({slot.name, "delta", -1, static_cast<int>(k), "delta", false, slot.delta_s,
-                     ParameterKind::Duration, 0.0, 1e9});
-      for (const auto& m : slot.moves) {
-        const JointInfo& j = kJoints[m.joint];
-        out.push_back({slot.name, std::string(j.name), static_cast<int>(m.joint), static_cast<int>(k), "angle", true,
-                       m.angle_deg, ParameterKind::Angle, j.min_deg, j.max_deg});
-      }
-    }
-    return out;
+    return skills::timedSegmentFields(b.slots, &Slot::delta_s, "delta");
   }
 
   Behaviour with(const ParameterVector& values) const {
-    const std::vector<double> v = selection_.apply(values);
     Behaviour b = behaviour_;
-    std::size_t i = 0;
-    for (auto& slot : b.slots) {
-      slot.delta_s = v[i++];
-      for (auto& m : slot.moves) m.angle_deg = v[i++];
-    }
+    skills::setTimedSegmentValues(b.slots, &Slot::delta_s, selection_.apply(values));
     return b;
   }
 

@@ -11,6 +11,7 @@
 #include <skillforge/skillforge.hpp>
 
 #include "behaviour_xml.hpp"
+#include "timed_segments.hpp"
 #include "tunable_fields.hpp"
 
 namespace {
@@ -162,28 +163,12 @@ class StepModel final : public SkillModel {
   }
 
   static std::vector<skills::TunableField> fields(const Behaviour& b) {
-    std::vector<skills::TunableField> out;
-    for (std::size_t k = 0; k < b.steps.size(); ++k) {
-      const Step& step = b.steps[k];
-      out.push_back({step.name, "timeout", -1, static_cast<int>(k), "timeout", false, step.timeout_s,
-                     ParameterKind::Duration, 0.0, 1e9});
-      for (const auto& m : step.moves) {
-        const JointInfo& j = kJoints[m.joint];
-        out.push_back({step.name, std::string(j.name), static_cast<int>(m.joint), static_cast<int>(k), "angle", true,
-                       m.angle_deg, ParameterKind::Angle, j.min_deg, j.max_deg});
-      }
-    }
-    return out;
+    return skills::timedSegmentFields(b.steps, &Step::timeout_s, "timeout");
   }
 
   Behaviour with(const ParameterVector& values) const {
-    const std::vector<double> v = selection_.apply(values);
     Behaviour b = behaviour_;
-    std::size_t i = 0;
-    for (auto& step : b.steps) {
-      step.timeout_s = v[i++];
-      for (auto& m : step.moves) m.angle_deg = v[i++];
-    }
+    skills::setTimedSegmentValues(b.steps, &Step::timeout_s, selection_.apply(values));
     return b;
   }
 
