@@ -4,24 +4,32 @@ pkg_check_modules(LIBCONFIGXX REQUIRED IMPORTED_TARGET libconfig++)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
 
 # The kernel as a library, so that tests exercise the same code the executable runs.
 add_library(skillforge_kernel STATIC
+  src/behaviour_file.cpp
   src/benchmark_problem.cpp
   src/config_file.cpp
   src/elf_symbols.cpp
+  src/experiment.cpp
+  src/experiment_json.cpp
+  src/experiment_setup.cpp
+  src/joint_controller.cpp
   src/nearest_name.cpp
   src/optimize_job.cpp
   src/plugin_library.cpp
   src/plugin_objects.cpp
   src/plugin_registry.cpp
   src/plugin_selection.cpp
+  src/run_job.cpp
   src/run_recorder.cpp
-  src/svg_chart.cpp)
+  src/svg_chart.cpp
+  src/trace_writer.cpp)
 target_include_directories(skillforge_kernel PUBLIC src)
 target_link_libraries(skillforge_kernel
   PUBLIC SkillForge::sdk nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE Boost::headers PkgConfig::LIBCONFIGXX ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers PkgConfig::LIBCONFIGXX tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 target_compile_definitions(skillforge_kernel PRIVATE
   BOOST_DLL_USE_STD_FS  # no boost_filesystem to link
   SKILLFORGE_PLUGIN_RELDIR="${SKILLFORGE_PLUGIN_RELDIR}")
@@ -31,7 +39,8 @@ add_executable(skillforge
   app/main.cpp
   app/command_check.cpp
   app/command_optimize.cpp
-  app/command_plugins.cpp)
+  app/command_plugins.cpp
+  app/command_run.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

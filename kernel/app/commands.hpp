@@ -9,5 +9,6 @@ namespace skillforge::cli {
 void addPluginsCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addOptimizeCommand(CLI::App& app, int& exit_code);
+void addRunCommand(CLI::App& app, int& exit_code);
 
 }  // namespace skillforge::cli

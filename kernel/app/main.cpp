@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addPluginsCommand(app, exit_code);
   skillforge::cli::addCheckCommand(app, exit_code);
   skillforge::cli::addOptimizeCommand(app, exit_code);
+  skillforge::cli::addRunCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,20 @@
 
 namespace skillforge::kernel {
 
+// A library's multi-line exception text (Simbody's) as one line.
+inline std::string oneLine(const char* text) {
+  std::string out;
+  bool space = false;
+  for (const char* c = text; *c; ++c) {
+    const bool blank = *c == '\n' || *c == '\r' || *c == '\t' || *c == ' ';
+    if (blank) { space = !out.empty(); continue; }
+    if (space) out += ' ';
+    space = false;
+    out += *c;
+  }
+  return out;
+}
+
 // Runs `call` (a call into plugin `who`), keeping the category of a SkillForge error and
 // naming the plugin in the message.
 template <typename Call>
@@ -17,11 +31,11 @@ auto callPlugin(const std::string& who, const char* function, Call&& call) -> de
   try {
     return call();
   } catch (const InputError& e) {
-    throw InputError(who + ": " + e.what());
+    throw InputError(who + ": " + oneLine(e.what()));
   } catch (const RuntimeError& e) {
-    throw RuntimeError(who + ": " + e.what());
+    throw RuntimeError(who + ": " + oneLine(e.what()));
   } catch (const std::exception& e) {
-    throw RuntimeError(who + " failed in " + function + "(): " + e.what());
+    throw RuntimeError(who + " failed in " + function + "(): " + oneLine(e.what()));
   } catch (...) {
     throw RuntimeError(who + " failed in " + function + "(): unknown exception");
   }

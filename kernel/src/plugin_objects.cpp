@@ -139,7 +139,40 @@ class CheckedSkillModel final : public SkillModel {
   std::shared_ptr<const void> library_;
 };
 
+class CheckedSimulator final : public Simulator {
+ public:
+  CheckedSimulator(std::shared_ptr<Simulator> inner, std::string who)
+      : inner_(std::move(inner)), who_(std::move(who)) {}
+
+  void reset(std::uint64_t seed) override { callPlugin(who_, "reset", [&] { inner_->reset(seed); }); }
+  void beamAgent(double x_m, double y_m, double heading_deg) override {
+    callPlugin(who_, "beamAgent", [&] { inner_->beamAgent(x_m, y_m, heading_deg); });
+  }
+  void placeBall(const Vec3& position_m, const Vec3& velocity_m_s) override {
+    callPlugin(who_, "placeBall", [&] { inner_->placeBall(position_m, velocity_m_s); });
+  }
+  const Perception& step(const JointVelocities& command) override {
+    return callPlugin(who_, "step", [&]() -> const Perception& { return inner_->step(command); });
+  }
+  const Perception& perception() const override {
+    return callPlugin(who_, "perception", [&]() -> const Perception& { return inner_->perception(); });
+  }
+  GroundTruth groundTruth() const override {
+    return callPlugin(who_, "groundTruth", [&] { return inner_->groundTruth(); });
+  }
+  double cycle_s() const override { return callPlugin(who_, "cycle_s", [&] { return inner_->cycle_s(); }); }
+
+ private:
+  std::shared_ptr<Simulator> inner_;
+  std::string who_;
+};
+
 }  // namespace
+
+std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const SimulatorContext& context) {
+  auto made = createFromPlugin<Simulator>(plugin, "skillforge_create_simulator", context);
+  return std::make_unique<CheckedSimulator>(std::move(made), plugin.label());
+}
 
 std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context) {
   auto made = createFromPlugin<SkillModel>(plugin, "skillforge_create_skill", context);

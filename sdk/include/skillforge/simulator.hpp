@@ -12,15 +12,17 @@ namespace skillforge {
 
 struct SimulatorContext {
   const Settings& settings;
-  std::uint64_t seed;  // for optional sensor and beam noise
+  std::uint64_t seed;  // the first experiment's noise seed (reset() gives each its own)
 };
 
 class SKILLFORGE_EXPORT Simulator {
  public:
   virtual ~Simulator() = default;
 
-  // Back to the initial state: the NAO standing with all joints at 0, the ball at rest.
-  virtual void reset() = 0;
+  // Back to the initial state: the NAO standing with all joints at 0, the ball at rest. Noise
+  // (when enabled) is drawn from experiment_seed from here on, so an experiment's result does
+  // not depend on which instance ran it or what ran before.
+  virtual void reset(std::uint64_t experiment_seed) = 0;
   // Move the agent to (x, y) facing heading_deg, at any time (no play-mode restriction).
   virtual void beamAgent(double x_m, double y_m, double heading_deg) = 0;
   // Put the ball anywhere, with a velocity.

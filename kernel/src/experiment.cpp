@@ -1,0 +1,178 @@
+#include "experiment.hpp"
+
+#include <cmath>
+
+#include "config_file.hpp"
+
+namespace skillforge::kernel {
+namespace {
+
+constexpr double kFieldHalfLength_m = 15, kFieldHalfWidth_m = 10;
+constexpr double kBallRadius_m = 0.042;
+constexpr double kStillBallSpeed_m_s = 0.01;
+
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+bool gyroStill(const Perception& p, double threshold) {
+  return std::abs(p.gyro_deg_s.x) < threshold && std::abs(p.gyro_deg_s.y) < threshold &&
+         std::abs(p.gyro_deg_s.z) < threshold;
+}
+
+void checkOnField(const Value& list, std::size_t expected, const char* what) {
+  if (list.items().size() != expected)
+    throw InputError(list.where.describe() + ": '" + list.path + "' must be " + what);
+  const double x = list.items()[0].asFloat(), y = list.items()[1].asFloat();
+  if (std::abs(x) > kFieldHalfLength_m || std::abs(y) > kFieldHalfWidth_m)
+    throw InputError(list.where.describe() + ": '" + list.path + "' = (" + std::to_string(x) + ", " +
+                     std::to_string(y) + ") is outside the 30 x 20 m field (|x| <= 15, |y| <= 10)");
+}
+
+// Steps the simulator and tells the observer, if any.
+class ObservedSimulator {
+ public:
+  ObservedSimulator(Simulator& sim, const CycleObserver& observer) : sim_(sim), observer_(observer) {}
+  void step(const JointVelocities& command) {
+    sim_.step(command);
+    if (observer_) observer_(sim_.perception(), sim_.groundTruth(), command);
+  }
+  void reset(std::uint64_t seed) { sim_.reset(seed); }
+  void beamAgent(double x, double y, double heading) { sim_.beamAgent(x, y, heading); }
+  void placeBall(const Vec3& p, const Vec3& v) { sim_.placeBall(p, v); }
+  const Perception& perception() const { return sim_.perception(); }
+  GroundTruth groundTruth() const { return sim_.groundTruth(); }
+  double cycle_s() const { return sim_.cycle_s(); }
+
+ private:
+  Simulator& sim_;
+  const CycleObserver& observer_;
+};
+
+}  // namespace
+
+SettingsSchema ExperimentProtocol::schema() {
+  return {
+      {"numExp", Value(1), "experiments per evaluation (their data is averaged by the objective)", 1, 1000},
+      listSetting("beamAgent", Value::Type::Float, {Value(0.0), Value(0.0), Value(0.0)},
+                  "where the agent is beamed: [x, y, heading in deg]"),
+      listSetting("beamBall", Value::Type::Float, {},
+                  "where the ball is put at the start: [x, y] (empty: where it is)"),
+      {"waitBefore", Value(1.0), "seconds to wait after the beam before the behaviour", 0, 60},
+      {"useGyroStabilization", Value(false),
+       "wait until every gyro axis is inside ]-5, 5[ deg/s instead of waitBefore"},
+      {"stabilizationTimeout", Value(3.0), "with useGyroStabilization: give up waiting after this, s", 0.02, 60},
+      {"waitAfter", Value(3.0), "seconds to wait after the behaviour before collecting the data", 0, 60},
+      {"endWhenStill", Value(true), "end waitAfter early once the ball and the agent are still"},
+      {"maxBehaviourTime", Value(20.0), "a behaviour still running after this many seconds fails", 0.02, 600},
+      {"prepare", Value(""), "a behaviour file run right after the beam to reach the starting pose "
+                             "(relative to this config; empty: none)"},
+      {"controllerGain", Value(20.0), "the joint controller's default kp, 1/s", 0, 1000},
+  };
+}
+
+ExperimentProtocol ExperimentProtocol::fromSettings(const Settings& s) {
+  ExperimentProtocol p;
+  const Value& agent = s.at("beamAgent");
+  checkOnField(agent, 3, "[x, y, heading]");
+  p.agent_x_m = agent.items()[0].asFloat();
+  p.agent_y_m = agent.items()[1].asFloat();
+  p.agent_heading_deg = agent.items()[2].asFloat();
+  const Value& ball = s.at("beamBall");
+  if (!ball.items().empty()) {
+    checkOnField(ball, 2, "[x, y] (or empty)");
+    p.ball_m = Vec3{ball.items()[0].asFloat(), ball.items()[1].asFloat(), kBallRadius_m};
+  }
+  p.wait_before_s = s.real("waitBefore");
+  p.gyro_stabilization = s.flag("useGyroStabilization");
+  p.stabilization_timeout_s = s.real("stabilizationTimeout");
+  p.wait_after_s = s.real("waitAfter");
+  p.end_when_still = s.flag("endWhenStill");
+  p.max_behaviour_s = s.real("maxBehaviourTime");
+  p.controller.kp = s.real("controllerGain");
+  return p;
+}
+
+ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prepare, const ExperimentProtocol& protocol,
+                             std::uint64_t seed, const CycleObserver& observer) {
+  ObservedSimulator sim(simulator, observer);
+  ExperimentData data;
+  JointController controller(protocol.controller);
+  const double h = sim.cycle_s();
+  double start_time = 0;
+  try {
+    sim.reset(seed);
+    sim.beamAgent(protocol.agent_x_m, protocol.agent_y_m, protocol.agent_heading_deg);
+    if (protocol.ball_m) sim.placeBall(*protocol.ball_m, {});
+    start_time = sim.perception().time_s;
+    controller.reset(sim.perception());
+
+    if (prepare) {
+      prepare->start(sim.perception());
+      for (double t = 0; !prepare->finished() && t < protocol.max_behaviour_s; t += h)
+        sim.step(controller.command(prepare->execute(sim.perception()), sim.perception(), h));
+    }
+    if (protocol.gyro_stabilization) {
+      double waited = 0;
+      do {
+        sim.step(controller.hold(sim.perception(), h));
+        waited += h;
+      } while (!gyroStill(sim.perception(), protocol.gyro_threshold_deg_s) &&
+               waited < protocol.stabilization_timeout_s);
+      data.stabilized = gyroStill(sim.perception(), protocol.gyro_threshold_deg_s);
+    } else {
+      for (double t = h / 2; t < protocol.wait_before_s; t += h) sim.step(controller.hold(sim.perception(), h));
+    }
+    // The ball where it belongs and at rest, whatever the settling did to it.
+    if (protocol.ball_m) sim.placeBall(*protocol.ball_m, {});
+
+    const GroundTruth initial = sim.groundTruth();
+    data.stabilization_time_s = sim.perception().time_s - start_time;
+    data.agent_initial_position_m = initial.torso_position_m;
+    data.agent_initial_orientation_deg = initial.torso_heading_deg;
+    data.ball_initial_position_m = initial.ball_position_m;
+    data.agent_final_position_m = initial.torso_position_m;
+    data.ball_final_position_m = initial.ball_position_m;
+    data.agent_final_orientation_deg = initial.torso_heading_deg;
+
+    const double behaviour_start = sim.perception().time_s;
+    behaviour.start(sim.perception());
+    while (!behaviour.finished()) {
+      if (sim.perception().time_s - behaviour_start > protocol.max_behaviour_s) {
+        data.failure = "the behaviour did not finish within maxBehaviourTime = " +
+                       std::to_string(protocol.max_behaviour_s) + " s";
+        break;
+      }
+      sim.step(controller.command(behaviour.execute(sim.perception()), sim.perception(), h));
+      data.fell = data.fell || sim.groundTruth().fallen;
+    }
+    data.behaviour_duration_s = sim.perception().time_s - behaviour_start;
+
+    for (double t = h / 2; data.failure.empty() && t < protocol.wait_after_s; t += h) {
+      sim.step(controller.hold(sim.perception(), h));
+      const GroundTruth now = sim.groundTruth();
+      data.fell = data.fell || now.fallen;
+      if (protocol.end_when_still && norm(now.ball_velocity_m_s) < kStillBallSpeed_m_s &&
+          gyroStill(sim.perception(), protocol.gyro_threshold_deg_s))
+        break;
+    }
+  } catch (const std::exception& e) {
+    data.failure = e.what();
+  }
+  try {
+    const GroundTruth final_truth = sim.groundTruth();
+    if (data.failure.empty() || std::isfinite(final_truth.torso_position_m.x)) {
+      data.agent_final_position_m = final_truth.torso_position_m;
+      data.agent_final_orientation_deg = final_truth.torso_heading_deg;
+      data.ball_final_position_m = final_truth.ball_position_m;
+      data.fell = data.fell || final_truth.fallen;
+    }
+    data.simulation_time_s = sim.perception().time_s - start_time;
+  } catch (const std::exception& e) {
+    if (data.failure.empty()) data.failure = e.what();
+  }
+  data.agent_displacement_m = minus(data.agent_final_position_m, data.agent_initial_position_m);
+  data.ball_displacement_m = minus(data.ball_final_position_m, data.ball_initial_position_m);
+  return data;
+}
+
+}  // namespace skillforge::kernel

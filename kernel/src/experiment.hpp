@@ -1,0 +1,59 @@
+// One experiment, as in the thesis (§3.3.2-3.3.3): beam the agent and the ball, let the agent
+// settle, execute the behaviour, wait for the world to come to rest, and collect the data an
+// objective scores. It is the kernel's, not a simulator's: every backend runs the same protocol.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "skillforge/settings.hpp"
+#include "skillforge/simulator.hpp"
+#include "skillforge/skill.hpp"
+#include "joint_controller.hpp"
+
+namespace skillforge::kernel {
+
+struct ExperimentProtocol {
+  double agent_x_m = 0, agent_y_m = 0, agent_heading_deg = 0;  // beamAgent
+  std::optional<Vec3> ball_m;                                   // beamBall (on the ground)
+  double wait_before_s = 1.0;
+  bool gyro_stabilization = false;  // instead of wait_before: until every gyro axis is in ]-5, 5[
+  double gyro_threshold_deg_s = 5.0;
+  double stabilization_timeout_s = 3.0;
+  double wait_after_s = 3.0;
+  bool end_when_still = true;       // end the wait after early once ball and agent are still
+  double max_behaviour_s = 20.0;    // a behaviour that does not finish by then fails
+  JointControllerDefaults controller;
+
+  // The `experiment` group of a config, checked (beams inside the field, times >= 0).
+  static SettingsSchema schema();
+  static ExperimentProtocol fromSettings(const Settings& checked);
+};
+
+// What an experiment measured. Positions are the torso's centre and the ball's centre, in field
+// coordinates (m); displacements are final - initial.
+struct ExperimentData {
+  std::string failure;  // empty: the experiment ran to its end
+  double behaviour_duration_s = 0;
+  bool fell = false;    // fallen at any time from the start of the behaviour to the end
+  double stabilization_time_s = 0;  // from the beam to the start of the behaviour
+  bool stabilized = true;           // with gyro stabilization: reached before the timeout
+  Vec3 agent_initial_position_m, agent_final_position_m, agent_displacement_m;
+  double agent_initial_orientation_deg = 0, agent_final_orientation_deg = 0;
+  Vec3 ball_initial_position_m, ball_final_position_m, ball_displacement_m;
+  double simulation_time_s = 0;     // simulated time the whole experiment took
+};
+
+// Called after every simulated cycle, with what the agent perceived and the ground truth.
+using CycleObserver = std::function<void(const Perception&, const GroundTruth&, const JointVelocities&)>;
+
+// Runs one experiment. `prepare` (may be null) is executed right after the beam, before the
+// wait: it brings the robot into the behaviour's starting pose. `seed` seeds the simulator's
+// noise. A simulation error ends the experiment with `failure` set; it does not throw.
+ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prepare,
+                             const ExperimentProtocol& protocol, std::uint64_t seed,
+                             const CycleObserver& observer = {});
+
+}  // namespace skillforge::kernel

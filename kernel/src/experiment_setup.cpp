@@ -1,0 +1,82 @@
+#include "experiment_setup.hpp"
+
+#include "behaviour_file.hpp"
+#include "config_file.hpp"
+#include "plugin_objects.hpp"
+
+namespace skillforge::kernel {
+namespace fs = std::filesystem;
+namespace {
+
+// The skill plugin for a behaviour file, with the rest of the group as its settings.
+SelectedPlugin selectSkillModel(PluginRegistry& registry, const Value& group, const fs::path& file) {
+  Value selection = Value::group();
+  selection.where = group.where;
+  selection.path = group.path;
+  const Value* model = group.find("model");
+  Value name = model ? *model : Value(skillPluginForBehaviour(file));
+  if (!model) name.where = group.at("file").where, name.path = group.path + ".model";
+  selection.set("name", name);
+  for (const auto& [key, value] : group.members())
+    if (key != "file" && key != "model") selection.members().emplace_back(key, value);
+  return selectPlugin(registry, PluginKind::SkillModel, selection);
+}
+
+}  // namespace
+
+SettingsSchema ExperimentSetup::schema() {
+  return {
+      {"simulator", Value::group(), "the simulator: { name = \"simbody\"; its settings } (default: simbody)"},
+      requiredSetting("behaviour", Value::group(),
+                      "the behaviour: { file = \"....xml\"; model = \"slot\" (default: from its type); "
+                      "the skill model's settings }"),
+      {"experiment", Value::group(), "how an experiment runs (thesis §3.3.2): beams, waits, numExp"},
+  };
+}
+
+ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry) {
+  Value simulator_group = config.at("simulator");
+  if (!simulator_group.find("name")) simulator_group.set("name", Value("simbody"));
+  simulator_ = selectPlugin(registry, PluginKind::Simulator, simulator_group);
+
+  const Value& behaviour_group = config.at("behaviour");
+  const Value* file = behaviour_group.find("file");
+  if (!file || !file->is(Value::Type::String))
+    throw InputError(behaviour_group.where.describe() + ": 'behaviour' needs file = \"....xml\" (the behaviour to run)");
+  behaviour_file_ = resolveConfigPath(*file);
+  skill_ = selectSkillModel(registry, behaviour_group, behaviour_file_);
+  const std::string behaviour_path = behaviour_file_.string();
+  behaviour_ = makeSkillModel(*skill_.plugin, SkillModelContext{skill_.settings, behaviour_path});
+
+  const Settings experiment = applySchema(config.at("experiment"), ExperimentProtocol::schema(), "the experiment");
+  protocol_ = ExperimentProtocol::fromSettings(experiment);
+  num_exp_ = static_cast<int>(experiment.integer("numExp"));
+  const Value& prepare = experiment.at("prepare");
+  if (!prepare.asString().empty()) {
+    const fs::path prepare_file = resolveConfigPath(prepare);
+    Value group = Value::group();
+    group.where = prepare.where;
+    group.path = prepare.path;
+    Value file_value(prepare_file.string());
+    file_value.where = prepare.where;
+    group.set("file", file_value);
+    prepare_skill_ = selectSkillModel(registry, group, prepare_file);
+    const std::string prepare_path = prepare_file.string();
+    prepare_ = makeSkillModel(*prepare_skill_.plugin, SkillModelContext{prepare_skill_.settings, prepare_path});
+  }
+  makeSimulator(0);  // bad simulator settings fail here, before any work
+}
+
+std::unique_ptr<Simulator> ExperimentSetup::makeSimulator(std::uint64_t seed) const {
+  return kernel::makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed});
+}
+
+ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
+                                    const CycleObserver& observer) const {
+  const std::unique_ptr<Skill> skill = behaviour_->build(values);
+  std::unique_ptr<Skill> prepare;
+  if (prepare_) prepare = prepare_->build(initialPoint(prepare_->parameters()));
+  return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
+}
+
+}  // namespace skillforge::kernel

@@ -1,0 +1,51 @@
+// The part of a config that says what one experiment is: the simulator, the behaviour (and the
+// skill plugin that reads it) and the protocol. `skillforge run` executes it; an optimization
+// evaluates a candidate with it.
+//   simulator  = { name = "simbody"; mode = "fast"; };
+//   behaviour  = { file = "../behaviors/side_kick_left.xml"; slots = ["kick"]; };
+//   experiment = { numExp = 1; beamAgent = [0.0, 0.0, 0.0]; beamBall = [0.1, 0.1]; ... };
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+
+#include "experiment.hpp"
+#include "plugin_registry.hpp"
+#include "plugin_selection.hpp"
+#include "skillforge/simulator.hpp"
+#include "skillforge/skill.hpp"
+
+namespace skillforge::kernel {
+
+class ExperimentSetup {
+ public:
+  // The top-level settings it reads; a job's schema includes them.
+  static SettingsSchema schema();
+
+  // From a checked config. Throws InputError for anything wrong in these groups.
+  ExperimentSetup(const Settings& config, PluginRegistry& registry);
+
+  const SkillModel& behaviour() const { return *behaviour_; }
+  const std::filesystem::path& behaviourFile() const { return behaviour_file_; }
+  const SelectedPlugin& simulatorPlugin() const { return simulator_; }
+  const SelectedPlugin& skillPlugin() const { return skill_; }
+  const ExperimentProtocol& protocol() const { return protocol_; }
+  int experimentsPerEvaluation() const { return num_exp_; }
+
+  // A new, independent simulator instance (one per worker).
+  std::unique_ptr<Simulator> makeSimulator(std::uint64_t seed) const;
+
+  // Runs one experiment of the behaviour with these parameter values on `simulator`.
+  ExperimentData run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
+                     const CycleObserver& observer = {}) const;
+
+ private:
+  SelectedPlugin simulator_, skill_, prepare_skill_;
+  std::filesystem::path behaviour_file_;
+  std::unique_ptr<SkillModel> behaviour_, prepare_;
+  ExperimentProtocol protocol_;
+  int num_exp_ = 1;
+};
+
+}  // namespace skillforge::kernel

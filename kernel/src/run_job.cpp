@@ -1,0 +1,51 @@
+#include "run_job.hpp"
+
+#include "config_file.hpp"
+
+namespace skillforge::kernel {
+
+SettingsSchema RunJob::schema() {
+  SettingsSchema schema = {
+      {"name", Value("run"), "names the run"},
+      {"seed", Value(1), "the run's seed: the same seed repeats the run exactly", 0},
+      listSetting("plugins", Value::Type::String, {},
+                  "plugin files to load besides the search path (relative to this config)"),
+  };
+  for (SettingSpec& spec : ExperimentSetup::schema()) schema.push_back(std::move(spec));
+  return schema;
+}
+
+std::uint64_t RunJob::experimentSeed(std::uint64_t run_seed, std::uint64_t k) {
+  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ULL + k + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registry,
+               std::optional<std::uint64_t> seed) {
+  // Settings only an optimization uses may be in the same file: a run ignores them.
+  Settings given = readConfigFile(config_file);
+  Settings mine = Value::group();
+  mine.where = given.where;
+  mine.path = given.path;
+  const SettingsSchema own = schema();
+  for (const auto& [key, value] : given.members())
+    for (const SettingSpec& spec : own)
+      if (spec.key == key) mine.members().emplace_back(key, value);
+  const Settings config = applySchema(mine, own, "a run config");
+  seed_ = seed ? *seed : static_cast<std::uint64_t>(config.integer("seed"));
+  for (const Value& file : config.at("plugins").items()) registry.addFile(file);
+  setup_ = std::make_unique<ExperimentSetup>(config, registry);
+}
+
+std::vector<ExperimentData> RunJob::run(const CycleObserver& observer) const {
+  const std::unique_ptr<Simulator> simulator = setup_->makeSimulator(seed_);
+  const ParameterVector values = initialPoint(setup_->behaviour().parameters());
+  std::vector<ExperimentData> out;
+  for (int k = 0; k < setup_->experimentsPerEvaluation(); ++k)
+    out.push_back(setup_->run(*simulator, values, experimentSeed(seed_, static_cast<std::uint64_t>(k)), observer));
+  return out;
+}
+
+}  // namespace skillforge::kernel

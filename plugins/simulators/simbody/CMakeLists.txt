@@ -1,0 +1,17 @@
+find_package(Simbody 3.7 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+
+skillforge_add_plugin(simbody KIND simulator
+  SOURCES simbody_simulator.cpp nao_model.cpp nao_system.cpp contact_detection.cpp
+          velocity_stepper.cpp compliant_stepper.cpp
+  LIBRARIES ${Simbody_LIBRARIES} Eigen3::Eigen)
+target_include_directories(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${Simbody_INCLUDE_DIR})
+# Debian's Simbody is built without NDEBUG and some of its classes change layout with it: a
+# file compiled with -DNDEBUG against its headers crashes in realizeTopology() (PLATFORM-NOTES).
+# Eigen's own asserts are turned off instead, so the solver keeps its speed.
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" flags "${CMAKE_CXX_FLAGS_${config}}")
+  set(CMAKE_CXX_FLAGS_${config} "${flags}")
+endforeach()
+target_compile_definitions(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE EIGEN_NO_DEBUG)
+target_compile_options(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${SKILLFORGE_WARNINGS})

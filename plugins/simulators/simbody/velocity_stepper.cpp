@@ -1,0 +1,305 @@
+#include "velocity_stepper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skillforge::simbody {
+using namespace SimTK;
+using SimTK::Vec3;  // not skillforge::Vec3, the SDK's plain struct
+
+namespace {
+
+constexpr int kJoints = static_cast<int>(kJointCount);
+constexpr int kMaxContactRows = 3 * 64;  // more contacts than this are left out
+constexpr int kMaxRows = kMaxContactRows + kJoints;  // and a stop row per saturated joint
+constexpr int kLimitSlot = 3 * kMaxContactIds;
+constexpr double kLimitMargin_rad = 0.1;
+constexpr int kSaturationPasses = 4;
+
+double jointMin_rad(std::size_t j) { return skillforge::kJoints[j].min_deg * Pi / 180; }
+double jointMax_rad(std::size_t j) { return skillforge::kJoints[j].max_deg * Pi / 180; }
+
+// Two unit vectors spanning the plane normal to n.
+void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
+  const Vec3 seed = std::abs(n[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  t1 = (seed - dot(seed, n) * n).normalize();
+  t2 = cross(n, t1);
+}
+
+}  // namespace
+
+VelocityStepper::VelocityStepper(const VelocityStepperParams& params) : params_(params) {
+  nao_.finish();
+  state_ = nao_.defaultState();
+  n_ = nao_.matter.getNumMobilities();
+  J_.setZero(kMaxRows, n_);
+  W_.setZero(n_, kMaxRows);
+  m_inverse_.setZero(n_, n_);
+  schur_.setZero(kMaxRows, kMaxRows);
+  joint_coupling_.setZero(kJoints, kMaxRows);
+  joint_inverse_mass_.setZero(kJoints, kJoints);
+  v_.setZero(n_);
+  lambda_.setZero(kMaxRows);
+  offset_.setZero(kMaxRows);
+  w_.setZero(kMaxRows);
+  joint_impulse_.setZero(kJoints);
+  warm_.assign(kLimitSlot + 2 * kJoints, 0.0);
+  rows_.reserve(kMaxRows);
+  contacts_.reserve(64);
+  u_.resize(n_);
+  qdot_.resize(state_.getNQ());
+}
+
+void VelocityStepper::contactRow(const Contact& contact, const Vec3& direction, Eigen::Ref<Eigen::RowVectorXd> out) {
+  out.setZero();
+  const MobilizedBodyIndex ground = nao_.matter.getGround().getMobilizedBodyIndex();
+  for (const auto& [body, sign] : {std::pair{contact.body_a, 1.0}, std::pair{contact.body_b, -1.0}}) {
+    if (body == ground) continue;
+    const MobilizedBody& mobod = nao_.matter.getMobilizedBody(body);
+    const Vec3 station = mobod.findStationAtGroundPoint(state_, contact.point_m);
+    nao_.matter.calcStationJacobian(state_, body, station, station_jacobian_);
+    for (int k = 0; k < n_; ++k) out[k] += sign * dot(direction, station_jacobian_[k]);
+  }
+}
+
+void VelocityStepper::addContactRows(const Contact& contact, double h) {
+  if (rows_.size() + 3 > static_cast<std::size_t>(kMaxContactRows)) {
+    contact_first_row_.push_back(-1);
+    return;
+  }
+  const bool with_ball = contact.kind != ContactKind::RobotGround;
+  const double mu = contact.kind == ContactKind::RobotGround ? params_.ground_friction
+                    : contact.kind == ContactKind::BallGround ? params_.ball_ground_friction
+                                                               : params_.ball_robot_friction;
+  const int normal = static_cast<int>(rows_.size());
+  contact_first_row_.push_back(normal);
+  contactRow(contact, contact.normal, J_.row(normal));
+
+  double target;
+  if (contact.gap_m > 0)
+    target = -contact.gap_m / h;  // may close the gap, not more
+  else
+    target = params_.penetration_recovery * std::max(0.0, -contact.gap_m - params_.penetration_slop_m) / h;
+  if (with_ball && params_.ball_restitution > 0) {
+    const double approach = J_.row(normal).dot(v_);  // < 0: closing, from the unconstrained velocity
+    if (approach < -params_.restitution_min_speed_m_s && contact.gap_m <= -approach * h)
+      target = std::max(target, -params_.ball_restitution * approach);
+  }
+  rows_.push_back({target, -1, 0, 3 * contact.id});
+
+  Vec3 t1, t2;
+  tangents(contact.normal, t1, t2);
+  contactRow(contact, t1, J_.row(normal + 1));
+  rows_.push_back({0, normal, mu, 3 * contact.id + 1});
+  contactRow(contact, t2, J_.row(normal + 2));
+  rows_.push_back({0, normal, mu, 3 * contact.id + 2});
+}
+
+void VelocityStepper::cycle(const JointVelocities& command, double h) {
+  const MultibodySystem& system = nao_.system;
+  system.realize(state_, Stage::Acceleration);
+  const Vec3 torso_velocity_before = nao_.bodies[0].getBodyOriginVelocity(state_);
+
+  // The unconstrained velocity: gravity and the velocity-dependent forces over one step.
+  const Vector& u = state_.getU();
+  const Vector& udot = state_.getUDot();
+  for (int k = 0; k < n_; ++k) v_[k] = u[k] + h * udot[k];
+  {  // the ball's drag, implicitly (it cannot reverse a velocity)
+    const int first = nao_.ball.getFirstUIndex(state_);
+    const double inertia = 0.4 * kBallMass_kg * kBallRadius_m * kBallRadius_m;
+    for (int k = 0; k < 3; ++k) v_[first + k] /= 1 + h * params_.ball_angular_drag / inertia;
+    for (int k = 3; k < 6; ++k) v_[first + k] /= 1 + h * params_.ball_linear_drag / kBallMass_kg;
+  }
+
+  nao_.matter.calcMInv(state_, simtk_m_inverse_);
+  for (int r = 0; r < n_; ++r)
+    for (int c = 0; c < n_; ++c) m_inverse_(r, c) = simtk_m_inverse_(r, c);
+
+  rows_.clear();
+  contact_first_row_.clear();
+  detectContacts(nao_, state_, params_.margins, contacts_);
+  for (const Contact& contact : contacts_) addContactRows(contact, h);
+
+  // Motor targets, never past a limit: a joint at a stop is held there (ODE's stops, simplified).
+  const Vector& q = state_.getQ();
+  JointVelocities target{};
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const double angle = q[nao_.joint_q[j]];
+    const double lo = jointMin_rad(j), hi = jointMax_rad(j);
+    const double recover = params_.penetration_recovery / h;
+    const double slowest = angle < lo ? (lo - angle) * recover : (lo - angle) / h;
+    const double fastest = angle > hi ? (hi - angle) * recover : (hi - angle) / h;
+    target[j] = std::clamp(command[j], slowest, fastest);
+  }
+  solve(target, h * params_.motor_torque_limit_Nm, h);
+
+  // Integrate: the new velocities, then the positions with them.
+  for (int k = 0; k < n_; ++k) u_[k] = v_[k];
+  state_.updU() = u_;
+  nao_.matter.multiplyByN(state_, false, u_, qdot_);
+  state_.updQ() += h * qdot_;
+  nao_.matter.normalizeQuaternions(state_);
+  state_.updTime() += h;
+  system.realize(state_, Stage::Velocity);
+
+  readings_.torso_acceleration_m_s2 = (nao_.bodies[0].getBodyOriginVelocity(state_) - torso_velocity_before) / h;
+  measureFeet(h);
+}
+
+// Motor rows E (unit rows on the joint speeds) are equalities J_E v+ = target; contact rows C
+// are solved on the Schur complement S = A_CC - A_CE A_EE^-1 A_EC, A = J M^-1 J^T.
+void VelocityStepper::solve(const JointVelocities& motor_target, double motor_impulse, double h) {
+  int m = static_cast<int>(rows_.size());
+  W_.leftCols(m).noalias() = m_inverse_ * J_.topRows(m).transpose();
+  for (int i = 0; i < m; ++i) lambda_[i] = warm_[static_cast<std::size_t>(rows_[static_cast<std::size_t>(i)].cache)];
+
+  std::array<bool, kJointCount> saturated{};
+  std::array<double, kJointCount> fixed_impulse{};
+  Eigen::VectorXd v_free = v_;
+  std::vector<int> free_joints;
+  for (int pass = 0; pass < kSaturationPasses; ++pass) {
+    free_joints.clear();
+    for (int j = 0; j < kJoints; ++j)
+      if (!saturated[std::size_t(j)]) free_joints.push_back(j);
+    const int e = static_cast<int>(free_joints.size());
+    auto J = J_.topRows(m);
+    auto W = W_.leftCols(m);
+
+    // v0: the unconstrained velocity plus the impulses of saturated motors.
+    Eigen::VectorXd v0 = v_free;
+    for (int j = 0; j < kJoints; ++j)
+      if (saturated[std::size_t(j)]) v0 += m_inverse_.col(int(nao_.joint_u[std::size_t(j)])) * fixed_impulse[std::size_t(j)];
+
+    auto A_EE = joint_inverse_mass_.topLeftCorner(e, e);
+    auto A_EC = joint_coupling_.topLeftCorner(e, m);
+    Eigen::VectorXd d_E(e);
+    for (int a = 0; a < e; ++a) {
+      const int ua = int(nao_.joint_u[std::size_t(free_joints[std::size_t(a)])]);
+      for (int b = 0; b < e; ++b) A_EE(a, b) = m_inverse_(ua, int(nao_.joint_u[std::size_t(free_joints[std::size_t(b)])]));
+      A_EE(a, a) += params_.regularization;
+      A_EC.row(a) = W.row(ua);
+      d_E[a] = motor_target[std::size_t(free_joints[std::size_t(a)])] - v0[ua];
+    }
+    const Eigen::LLT<Eigen::MatrixXd> K(A_EE);
+    const Eigen::MatrixXd K_inv_A_EC = K.solve(A_EC);
+    const Eigen::VectorXd K_inv_d = K.solve(d_E);
+    auto S = schur_.topLeftCorner(m, m);
+    S.noalias() = J * W;
+    S.noalias() -= A_EC.transpose() * K_inv_A_EC;
+    for (int i = 0; i < m; ++i) S(i, i) += params_.regularization;
+    offset_.head(m).noalias() = J * v0;
+    offset_.head(m).noalias() += A_EC.transpose() * K_inv_d;
+
+    gaussSeidel(m);
+
+    const Eigen::VectorXd lambda_E = K_inv_d - K_inv_A_EC * lambda_.head(m);
+    bool newly_saturated = false;
+    for (int a = 0; a < e; ++a) {
+      const std::size_t j = std::size_t(free_joints[std::size_t(a)]);
+      joint_impulse_[int(j)] = lambda_E[a];
+      if (std::abs(lambda_E[a]) > motor_impulse) {
+        saturated[j] = true;
+        fixed_impulse[j] = std::copysign(motor_impulse, lambda_E[a]);
+        joint_impulse_[int(j)] = fixed_impulse[j];
+        newly_saturated = true;
+        m = addStopRows(j, m, h);  // a joint its motor cannot hold still has its stops
+      }
+    }
+    if (!newly_saturated || pass + 1 == kSaturationPasses) {
+      // The final velocity from all impulses.
+      v_ = v0;
+      v_.noalias() += W_.leftCols(m) * lambda_.head(m);
+      for (int a = 0; a < e; ++a) {
+        const std::size_t j = std::size_t(free_joints[std::size_t(a)]);
+        if (!saturated[j]) v_ += m_inverse_.col(int(nao_.joint_u[j])) * lambda_E[a];
+        else v_ += m_inverse_.col(int(nao_.joint_u[j])) * fixed_impulse[j];
+      }
+      break;
+    }
+  }
+  std::fill(warm_.begin(), warm_.end(), 0.0);
+  for (int i = 0; i < m; ++i) warm_[static_cast<std::size_t>(rows_[static_cast<std::size_t>(i)].cache)] = lambda_[i];
+}
+
+// One-sided rows +u >= (lo - q)/h near the lower stop, -u >= (q - hi)/h near the upper one.
+int VelocityStepper::addStopRows(std::size_t joint, int m, double h) {
+  const double angle = state_.getQ()[nao_.joint_q[joint]];
+  const double lo = jointMin_rad(joint), hi = jointMax_rad(joint);
+  const int uj = int(nao_.joint_u[joint]);
+  for (const auto& [gap, sign, side] : {std::tuple{angle - lo, 1.0, 0}, std::tuple{hi - angle, -1.0, 1}}) {
+    if (gap > kLimitMargin_rad || m >= kMaxRows) continue;
+    J_.row(m).setZero();
+    J_(m, uj) = sign;
+    W_.col(m) = sign * m_inverse_.col(uj);
+    const double target = gap > 0 ? -gap / h : -params_.penetration_recovery * gap / h;
+    rows_.push_back({target, -1, 0, kLimitSlot + 2 * int(joint) + side});
+    lambda_[m] = warm_[std::size_t(rows_.back().cache)];
+    ++m;
+  }
+  return m;
+}
+
+// Projected Gauss-Seidel on S lambda + offset (>= target for normals, friction in its cone).
+void VelocityStepper::gaussSeidel(int m) {
+  auto S = schur_.topLeftCorner(m, m);
+  auto lambda = lambda_.head(m);
+  for (int i = 0; i < m; ++i) {  // warm start, clamped to this step's cone
+    const Row& row = rows_[std::size_t(i)];
+    if (row.normal_row < 0) lambda[i] = std::max(0.0, lambda[i]);
+  }
+  for (int i = 0; i < m; ++i) {
+    const Row& row = rows_[std::size_t(i)];
+    if (row.normal_row >= 0) {
+      const double bound = row.friction * lambda[row.normal_row];
+      lambda[i] = std::clamp(lambda[i], -bound, bound);
+    }
+  }
+  auto w = w_.head(m);
+  w.noalias() = S * lambda;
+  w += offset_.head(m);
+  for (int sweep = 0; sweep < params_.iterations; ++sweep) {
+    for (int i = 0; i < m; ++i) {
+      const Row& row = rows_[std::size_t(i)];
+      double lo = 0, hi = Infinity;
+      if (row.normal_row >= 0) {
+        hi = row.friction * lambda[row.normal_row];
+        lo = -hi;
+      }
+      const double updated = std::clamp(lambda[i] + (row.target - w[i]) / S(i, i), lo, hi);
+      const double change = updated - lambda[i];
+      if (change == 0) continue;
+      lambda[i] = updated;
+      w.noalias() += S.col(i) * change;
+    }
+  }
+}
+
+void VelocityStepper::measureFeet(double h) {
+  FootPressure* feet[2] = {&readings_.left_foot, &readings_.right_foot};
+  Vec3 force[2] = {Vec3(0), Vec3(0)}, moment_point[2] = {Vec3(0), Vec3(0)};
+  double normal_sum[2] = {0, 0};
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const Contact& contact = contacts_[c];
+    if (contact.foot < 0) continue;
+    const int row = contact_first_row_[c];
+    if (row < 0) continue;
+    const double fn = lambda_[row] / h;
+    if (fn <= 0) continue;
+    Vec3 t1, t2;
+    tangents(contact.normal, t1, t2);
+    force[contact.foot] += (contact.normal * lambda_[row] + t1 * lambda_[row + 1] + t2 * lambda_[row + 2]) / h;
+    moment_point[contact.foot] += contact.point_m * fn;
+    normal_sum[contact.foot] += fn;
+  }
+  const std::size_t foot_body[2] = {bodyOfJoint(*jointIndex("llj6")), bodyOfJoint(*jointIndex("rlj6"))};
+  for (int f = 0; f < 2; ++f) {
+    *feet[f] = FootPressure{};
+    if (normal_sum[f] <= 0) continue;
+    const Transform& X = nao_.bodies[foot_body[f]].getBodyTransform(state_);
+    feet[f]->in_contact = true;
+    feet[f]->point_m = fromSimTK(~X * (moment_point[f] / normal_sum[f]));
+    feet[f]->force_n = fromSimTK(~X.R() * force[f]);
+  }
+}
+
+}  // namespace skillforge::simbody
