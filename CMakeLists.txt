@@ -33,6 +33,10 @@ set(SKILLFORGE_PLUGIN_DIR ${SKILLFORGE_PLUGIN_INSTALL_DIR})  # where in-tree plu
 add_subdirectory(kernel)
 add_subdirectory(plugins)
 
+if(SKILLFORGE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(SKILLFORGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

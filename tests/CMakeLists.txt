@@ -36,12 +36,20 @@ add_executable(skillforge_tests
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
-  behaviours/shipped_behaviours_test.cpp)
-target_include_directories(skillforge_tests PRIVATE support cli skills ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  behaviours/shipped_behaviours_test.cpp
+  simulation/nao_model_test.cpp
+  simulation/simbody_bad_input_test.cpp
+  simulation/simbody_determinism_test.cpp
+  simulation/simbody_physics_test.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
+target_include_directories(skillforge_tests PRIVATE support cli skills simulation ${CMAKE_CURRENT_BINARY_DIR}/generated
+                           ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
 target_link_libraries(skillforge_tests PRIVATE skillforge_kernel GTest::gtest_main)
-target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>")
+target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
+                           SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
-                 skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg ${fixture_targets})
+                 skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
+                 ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME structure.include_boundaries

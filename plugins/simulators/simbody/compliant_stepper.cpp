@@ -65,10 +65,12 @@ class CompliantStepper::Servos final : public Force::Custom::Implementation {
 
 CompliantStepper::CompliantStepper(const CompliantStepperParams& params)
     : params_(params), tracker_(nao_.system), contact_(nao_.system, tracker_) {
-  contact_.setTransitionVelocity(0.01);
+  // Friction below this slip speed is viscous, mu N / vt: at 0.01 m/s (the default) it is too
+  // stiff for an explicit 1 ms step on a 0.2 kg foot.
+  contact_.setTransitionVelocity(0.1);
   const auto& model = naoBodies();
   // Brick-halfspace reads the stiffness per corner in N/m (k = E/2); Hertz pairs read it in Pa.
-  const ContactMaterial floor(1e9, 0.5, params.ground_friction, params.ground_friction, 0);
+  const ContactMaterial floor(1e5, 0.5, params.ground_friction, params.ground_friction, 0);
   const ContactMaterial robot_brick(1e5, 1.0, params.ground_friction * 1.5, params.ground_friction, 0);
   const ContactMaterial robot_round(2e6, 0.5, 0.5, 0.5, 0);
   const double ball_dissipation = 1.0 - params.ball_restitution;  // Hunt-Crossley c, s/m (rough)
@@ -111,9 +113,13 @@ CompliantStepper::CompliantStepper(const CompliantStepperParams& params)
 
 CompliantStepper::~CompliantStepper() = default;
 
-void CompliantStepper::changed() { servos_->release(); }
+void CompliantStepper::changed() {
+  servos_->release();
+  readings_ = CycleReadings{};
+}
 
 void CompliantStepper::cycle(const JointVelocities& command, double cycle_s) {
+  nao_.system.realize(state_, Stage::Velocity);
   const Vec3 torso_velocity_before = nao_.bodies[0].getBodyOriginVelocity(state_);
   servos_->startCycle(state_, command);
   integrator_->initialize(state_);

@@ -16,7 +16,7 @@
 namespace skillforge::simbody {
 
 struct CompliantStepperParams {
-  double step_s = 0.001;
+  double step_s = 0.0005;
   double motor_torque_limit_Nm = kMotorTorqueLimit_Nm;
   double ground_friction = 1.0;
   double ball_restitution = 0.8;

@@ -25,7 +25,7 @@ class SimbodySimulator final : public Simulator {
          "\"fast\": velocity-level stepper, one step per 20 ms cycle (as SimSpark's ODE); "
          "\"compliant\": Simbody's compliant contact with a small fixed step, the reference"},
         {"solverIterations", Value(30), "fast mode: Gauss-Seidel sweeps per step", 1, 1000},
-        {"compliantStep", Value(0.001), "compliant mode: integrator step, s (must divide 0.02)", 1e-5, 0.002},
+        {"compliantStep", Value(0.0005), "compliant mode: integrator step, s (must divide 0.02)", 1e-5, 0.002},
         {"motorTorqueLimit", Value(kMotorTorqueLimit_Nm), "hinge motor torque limit, N m (SimSpark: 10)", 0.1, 1000},
         {"groundFriction", Value(1.0), "friction coefficient of the robot on the floor", 0, 10},
         {"ballRestitution", Value(0.8), "the ball's bounce above 0.8 m/s (SimSpark: 0.8)", 0, 1},

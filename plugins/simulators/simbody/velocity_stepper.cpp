@@ -50,15 +50,28 @@ VelocityStepper::VelocityStepper(const VelocityStepperParams& params) : params_(
   qdot_.resize(state_.getNQ());
 }
 
-void VelocityStepper::contactRow(const Contact& contact, const Vec3& direction, Eigen::Ref<Eigen::RowVectorXd> out) {
-  out.setZero();
+// The normal and two tangent rows of a contact: the relative velocity of the two bodies' points
+// at the contact along each direction. One station Jacobian per body serves all three.
+// After a reset or a beam nothing of the last step carries over: an experiment's result must
+// not depend on what the instance ran before.
+void VelocityStepper::changed() {
+  std::fill(warm_.begin(), warm_.end(), 0.0);
+  readings_ = CycleReadings{};
+}
+
+void VelocityStepper::contactRows(const Contact& contact, const Vec3 (&directions)[3], int first_row) {
+  for (int d = 0; d < 3; ++d) J_.row(first_row + d).setZero();
   const MobilizedBodyIndex ground = nao_.matter.getGround().getMobilizedBodyIndex();
   for (const auto& [body, sign] : {std::pair{contact.body_a, 1.0}, std::pair{contact.body_b, -1.0}}) {
     if (body == ground) continue;
     const MobilizedBody& mobod = nao_.matter.getMobilizedBody(body);
     const Vec3 station = mobod.findStationAtGroundPoint(state_, contact.point_m);
     nao_.matter.calcStationJacobian(state_, body, station, station_jacobian_);
-    for (int k = 0; k < n_; ++k) out[k] += sign * dot(direction, station_jacobian_[k]);
+    for (int k = 0; k < n_; ++k) {
+      const Vec3& column = station_jacobian_[k];
+      if (column[0] == 0 && column[1] == 0 && column[2] == 0) continue;  // a joint not on its path
+      for (int d = 0; d < 3; ++d) J_(first_row + d, k) += sign * dot(directions[d], column);
+    }
   }
 }
 
@@ -73,7 +86,9 @@ void VelocityStepper::addContactRows(const Contact& contact, double h) {
                                                                : params_.ball_robot_friction;
   const int normal = static_cast<int>(rows_.size());
   contact_first_row_.push_back(normal);
-  contactRow(contact, contact.normal, J_.row(normal));
+  Vec3 directions[3] = {contact.normal, Vec3(0), Vec3(0)};
+  tangents(contact.normal, directions[1], directions[2]);
+  contactRows(contact, directions, normal);
 
   double target;
   if (contact.gap_m > 0)
@@ -86,12 +101,7 @@ void VelocityStepper::addContactRows(const Contact& contact, double h) {
       target = std::max(target, -params_.ball_restitution * approach);
   }
   rows_.push_back({target, -1, 0, 3 * contact.id});
-
-  Vec3 t1, t2;
-  tangents(contact.normal, t1, t2);
-  contactRow(contact, t1, J_.row(normal + 1));
   rows_.push_back({0, normal, mu, 3 * contact.id + 1});
-  contactRow(contact, t2, J_.row(normal + 2));
   rows_.push_back({0, normal, mu, 3 * contact.id + 2});
 }
 

@@ -42,6 +42,7 @@ class VelocityStepper final : public Stepper {
   explicit VelocityStepper(const VelocityStepperParams& params);
   const NaoSystem& nao() const override { return nao_; }
   SimTK::State& state() override { return state_; }
+  void changed() override;
   void cycle(const JointVelocities& command, double cycle_s) override;
   const CycleReadings& readings() const override { return readings_; }
 
@@ -53,7 +54,7 @@ class VelocityStepper final : public Stepper {
     int cache = -1;         // warm-start slot
   };
   void addContactRows(const Contact& contact, double h);
-  void contactRow(const Contact& contact, const SimTK::Vec3& direction, Eigen::Ref<Eigen::RowVectorXd> out);
+  void contactRows(const Contact& contact, const SimTK::Vec3 (&directions)[3], int first_row);
   void solve(const JointVelocities& motor_target, double motor_impulse, double h);
   int addStopRows(std::size_t joint, int m, double h);
   void gaussSeidel(int m);

@@ -1,0 +1,107 @@
+// Real physics on the Simbody NAO: what users rely on when they run or optimize a behaviour.
+// Tolerances are generous; each still fails if the robot falls, sinks or the kick goes nowhere.
+#include <cmath>
+
+#include "simbody_fixture.hpp"
+
+namespace skillforge::test {
+namespace {
+
+constexpr double kNaoMass_kg = 4.607;
+
+TEST(SimbodyPhysics, StandingPoseHoldsTenSecondsInFastMode) {
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 10.0; endWhenStill = false;"));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_FALSE(d.fell);
+  EXPECT_GE(d.simulation_time_s, 10.0);
+  EXPECT_GT(d.agent_final_position_m.z, 0.33);  // torso centre: standing with bent knees is ~0.37
+  EXPECT_LT(std::hypot(d.agent_displacement_m.x, d.agent_displacement_m.y), 0.05);  // no creeping
+}
+
+TEST(SimbodyPhysics, StandingPoseHoldsInCompliantMode) {
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 3.0; endWhenStill = false;",
+                                           "mode = \"compliant\";"));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_FALSE(d.fell);
+  EXPECT_GT(d.agent_final_position_m.z, 0.33);
+}
+
+TEST(SimbodyPhysics, FeetCarryTheWholeModelsWeight) {
+  // Standing still, the feet carry m g: this weighs the model the simulator really built.
+  Experiments e;
+  const std::string file = writeConfig(testDir(), "stand.cfg",
+                                       experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 2.0; endWhenStill = false;"));
+  kernel::RunJob job(file, e.registry, 1);
+  double last_total = 0;
+  const auto simulator = job.setup().makeSimulator(1);
+  job.setup().run(*simulator, initialPoint(job.setup().behaviour().parameters()), 1,
+                  [&](const Perception& p, const GroundTruth&, const JointVelocities&) {
+                    last_total = p.left_foot.force_n.z + p.right_foot.force_n.z;
+                  });
+  EXPECT_NEAR(last_total / 9.81, kNaoMass_kg, 0.01 * kNaoMass_kg);
+}
+
+TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("forward_kick_right.xml", kForwardKickExperiment));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_FALSE(d.fell);
+  EXPECT_GE(d.ball_displacement_m.x, 2.4);  // the issue asks 3 m: docs/simulation.md, "Known gaps"
+  EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.5 * d.ball_displacement_m.x);
+}
+
+TEST(SimbodyPhysics, HandMadeSideKickSendsTheBallSidewaysWithoutFalling) {
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("side_kick_left.xml", kSideKickExperiment));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_FALSE(d.fell);
+  EXPECT_GE(d.ball_displacement_m.y, 1.0);
+  EXPECT_LT(std::abs(d.ball_displacement_m.x), d.ball_displacement_m.y);
+}
+
+TEST(SimbodyPhysics, GyroStabilizationEndsWithinTwoSecondsOfTheBeam) {
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("stand.xml", "useGyroStabilization = true; waitAfter = 0.0;"));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_TRUE(d.stabilized);
+  EXPECT_LE(d.stabilization_time_s, 2.0);
+}
+
+TEST(SimbodyPhysics, ABehaviourThatThrowsTheRobotOverIsDetectedAsFallen) {
+  const auto dir = testDir();
+  writeConfig(dir, "throw_over.xml",
+              "<behavior name=\"ThrowOver\" type=\"SlotBehavior\">\n"
+              "  <slot delta=\"0.15\"><move id=\"llj3\" angle=\"90\"/><move id=\"rlj3\" angle=\"90\"/>\n"
+              "    <move id=\"llj5\" angle=\"-45\"/><move id=\"rlj5\" angle=\"-45\"/></slot>\n"
+              "</behavior>\n");
+  Experiments e;
+  const std::string config = "behaviour = { file = \"" + (dir / "throw_over.xml").string() + "\"; };\n"
+                             "experiment = { waitBefore = 0.2; waitAfter = 3.0; };\n";
+  const auto d = e.runOne(config);
+  EXPECT_EQ(d.failure, "");
+  EXPECT_TRUE(d.fell);
+  EXPECT_LT(d.agent_final_position_m.z, 0.25);
+}
+
+TEST(SimbodyPhysics, AKickedBallRollsAndStops) {
+  // SimSpark's ball sent at 3 m/s stops after about 2 m (simspark-captures/ball_roll.csv).
+  Experiments e;
+  const std::string file = writeConfig(testDir(), "roll.cfg",
+                                       experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;"));
+  kernel::RunJob job(file, e.registry, 1);
+  const auto sim = job.setup().makeSimulator(1);
+  sim->reset(1);
+  sim->beamAgent(-5, 0, 0);
+  sim->placeBall({0, 0, 0.042}, {3, 0, 0});
+  JointVelocities still{};
+  for (int k = 0; k < 500; ++k) sim->step(still);
+  const GroundTruth g = sim->groundTruth();
+  EXPECT_NEAR(g.ball_position_m.x, 2.03, 0.3);
+  EXPECT_NEAR(g.ball_position_m.y, 0.0, 0.01);
+  EXPECT_LT(std::hypot(g.ball_velocity_m_s.x, g.ball_velocity_m_s.y), 0.02);
+}
+
+}  // namespace
+}  // namespace skillforge::test
