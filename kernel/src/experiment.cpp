@@ -52,7 +52,7 @@ class ObservedSimulator {
 
 SettingsSchema ExperimentProtocol::schema() {
   return {
-      {"numExp", Value(1), "experiments per evaluation (their data is averaged by the objective)", 1, 1000},
+      {"numExp", Value(1), "experiments per run (per evaluation, in an optimization)", 1, 1000},
       listSetting("beamAgent", Value::Type::Float, {Value(0.0), Value(0.0), Value(0.0)},
                   "where the agent is beamed: [x, y, heading in deg]"),
       listSetting("beamBall", Value::Type::Float, {},

@@ -48,7 +48,7 @@ TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
   const auto d = e.runOne(experimentConfig("forward_kick_right.xml", kForwardKickExperiment));
   EXPECT_EQ(d.failure, "");
   EXPECT_FALSE(d.fell);
-  EXPECT_GE(d.ball_displacement_m.x, 2.4);  // the issue asks 3 m: docs/simulation.md, "Known gaps"
+  EXPECT_GE(d.ball_displacement_m.x, 2.4);  // the issue asks 3 m: see docs/simulation.md, "Known gaps"
   EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.5 * d.ball_displacement_m.x);
 }
 

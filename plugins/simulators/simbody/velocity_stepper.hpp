@@ -75,7 +75,6 @@ class VelocityStepper final : public Stepper {
   Eigen::MatrixXd schur_, joint_coupling_, joint_inverse_mass_;  // S, A_EC, A_EE
   Eigen::VectorXd v_, lambda_, offset_, w_, joint_impulse_;
   std::vector<double> warm_;  // last step's contact impulses by slot
-  JointVelocities motor_target_{};
   SimTK::Matrix simtk_m_inverse_;
   SimTK::RowVector_<SimTK::Vec3> station_jacobian_;
   SimTK::Vector u_, qdot_;
