@@ -25,7 +25,8 @@ add_library(skillforge_kernel STATIC
   src/run_job.cpp
   src/run_recorder.cpp
   src/svg_chart.cpp
-  src/trace_writer.cpp)
+  src/trace_writer.cpp
+  src/trajectory_plot.cpp)
 target_include_directories(skillforge_kernel PUBLIC src)
 target_link_libraries(skillforge_kernel
   PUBLIC SkillForge::sdk nlohmann_json::nlohmann_json Eigen3::Eigen

@@ -33,6 +33,7 @@ add_executable(skillforge_tests
   cli/bad_plugin_test.cpp
   cli/optimize_command_test.cpp
   cli/plugins_command_test.cpp
+  cli/run_command_test.cpp
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp

@@ -8,6 +8,7 @@
 #include "experiment_json.hpp"
 #include "run_job.hpp"
 #include "trace_writer.hpp"
+#include "trajectory_plot.hpp"
 
 namespace skillforge::cli {
 namespace {
@@ -38,7 +39,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config;
     bool json = false;
-    std::string trace;
+    std::string trace, plot;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -46,6 +47,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "print one JSON object per experiment, in an array");
   auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
   cmd->add_option("--trace", args->trace, "write every simulated cycle to this CSV file");
+  cmd->add_option("--plot", args->plot, "draw the torso's and the ball's paths to this SVG file");
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     std::optional<std::uint64_t> seed_override;
@@ -53,8 +55,19 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     kernel::RunJob job(args->config, registry, seed_override);
     std::unique_ptr<kernel::TraceWriter> trace;
     if (!args->trace.empty()) trace = std::make_unique<kernel::TraceWriter>(args->trace);
+    kernel::TrajectoryPlot plot(job.setup().behaviour().behaviourName());
+    const kernel::CycleObserver to_trace = trace ? trace->observer() : kernel::CycleObserver{};
+    const kernel::CycleObserver to_plot = plot.observer();
+    const bool plotting = !args->plot.empty();
+    kernel::CycleObserver observer;
+    if (trace || plotting)
+      observer = [&](const Perception& p, const GroundTruth& g, const JointVelocities& c) {
+        if (to_trace) to_trace(p, g, c);
+        if (plotting) to_plot(p, g, c);
+      };
     const auto started = std::chrono::steady_clock::now();
-    const std::vector<kernel::ExperimentData> results = job.run(trace ? trace->observer() : kernel::CycleObserver{});
+    const std::vector<kernel::ExperimentData> results = job.run(observer);
+    if (plotting) plot.write(args->plot);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
     bool any_failed = false;

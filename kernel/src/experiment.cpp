@@ -99,6 +99,7 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
   JointController controller(protocol.controller);
   const double h = sim.cycle_s();
   double start_time = 0;
+  std::optional<double> behaviour_start;
   try {
     sim.reset(seed);
     sim.beamAgent(protocol.agent_x_m, protocol.agent_y_m, protocol.agent_heading_deg);
@@ -134,10 +135,10 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     data.ball_final_position_m = initial.ball_position_m;
     data.agent_final_orientation_deg = initial.torso_heading_deg;
 
-    const double behaviour_start = sim.perception().time_s;
+    behaviour_start = sim.perception().time_s;
     behaviour.start(sim.perception());
     while (!behaviour.finished()) {
-      if (sim.perception().time_s - behaviour_start > protocol.max_behaviour_s) {
+      if (sim.perception().time_s - *behaviour_start > protocol.max_behaviour_s) {
         data.failure = "the behaviour did not finish within maxBehaviourTime = " +
                        std::to_string(protocol.max_behaviour_s) + " s";
         break;
@@ -145,7 +146,8 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
       sim.step(controller.command(behaviour.execute(sim.perception()), sim.perception(), h));
       data.fell = data.fell || sim.groundTruth().fallen;
     }
-    data.behaviour_duration_s = sim.perception().time_s - behaviour_start;
+    data.behaviour_duration_s = sim.perception().time_s - *behaviour_start;
+    behaviour_start.reset();
 
     for (double t = h / 2; data.failure.empty() && t < protocol.wait_after_s; t += h) {
       sim.step(controller.hold(sim.perception(), h));
@@ -167,6 +169,7 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
       data.fell = data.fell || final_truth.fallen;
     }
     data.simulation_time_s = sim.perception().time_s - start_time;
+    if (behaviour_start) data.behaviour_duration_s = sim.perception().time_s - *behaviour_start;  // cut short
   } catch (const std::exception& e) {
     if (data.failure.empty()) data.failure = e.what();
   }

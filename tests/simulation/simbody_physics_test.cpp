@@ -48,8 +48,8 @@ TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
   const auto d = e.runOne(experimentConfig("forward_kick_right.xml", kForwardKickExperiment));
   EXPECT_EQ(d.failure, "");
   EXPECT_FALSE(d.fell);
-  EXPECT_GE(d.ball_displacement_m.x, 2.4);  // the issue asks 3 m: see docs/simulation.md, "Known gaps"
-  EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.5 * d.ball_displacement_m.x);
+  EXPECT_GE(d.ball_displacement_m.x, 3.0);
+  EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.2 * d.ball_displacement_m.x);  // forward, not aside
 }
 
 TEST(SimbodyPhysics, HandMadeSideKickSendsTheBallSidewaysWithoutFalling) {
@@ -59,6 +59,17 @@ TEST(SimbodyPhysics, HandMadeSideKickSendsTheBallSidewaysWithoutFalling) {
   EXPECT_FALSE(d.fell);
   EXPECT_GE(d.ball_displacement_m.y, 1.0);
   EXPECT_LT(std::abs(d.ball_displacement_m.x), d.ball_displacement_m.y);
+}
+
+TEST(SimbodyPhysics, SideKickInCompliantModeAgreesWithTheFastMode) {
+  // The reference mode: a result of the fast mode that it does not reproduce is an artefact.
+  Experiments e;
+  const auto compliant = e.runOne(experimentConfig("side_kick_left.xml", kSideKickExperiment, "mode = \"compliant\";"));
+  const auto fast = e.runOne(experimentConfig("side_kick_left.xml", kSideKickExperiment));
+  EXPECT_EQ(compliant.failure, "");
+  EXPECT_FALSE(compliant.fell);
+  EXPECT_GE(compliant.ball_displacement_m.y, 1.0);
+  EXPECT_NEAR(compliant.ball_displacement_m.y, fast.ball_displacement_m.y, 0.3 * fast.ball_displacement_m.y);
 }
 
 TEST(SimbodyPhysics, GyroStabilizationEndsWithinTwoSecondsOfTheBeam) {

@@ -6,7 +6,6 @@
 
 #include <skillforge/skillforge.hpp>
 
-#include "compliant_stepper.hpp"
 #include "velocity_stepper.hpp"
 
 namespace {
@@ -59,12 +58,13 @@ class SimbodySimulator final : public Simulator {
       if (std::abs(per_cycle - std::round(per_cycle)) > 1e-6)
         throw InputError(step.where.describe() + ": 'compliantStep' = " + std::to_string(step.asFloat()) +
                          " does not divide the 0.02 s agent cycle; use e.g. 0.001 or 0.0005");
-      CompliantStepperParams params;
-      params.step_s = step.asFloat();
+      VelocityStepperParams params;
+      params.compliant_contact = true;
+      params.compliant_step_s = step.asFloat();
       params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
       params.ground_friction = s.real("groundFriction");
       params.ball_restitution = s.real("ballRestitution");
-      stepper_ = std::make_unique<CompliantStepper>(params);
+      stepper_ = std::make_unique<VelocityStepper>(params);
     } else {
       const Value& where = s.at("mode");
       throw InputError(where.where.describe() + ": 'mode' must be \"fast\" or \"compliant\", not \"" + mode + "\"");
@@ -175,7 +175,7 @@ class SimbodySimulator final : public Simulator {
   static constexpr double kDivergedSpeed = 500;
   double joint_noise_, gyro_noise_, beam_noise_, beam_angle_noise_, clearance_;
   Random random_;
-  std::unique_ptr<Stepper> stepper_;
+  std::unique_ptr<VelocityStepper> stepper_;
   Perception perception_;
 };
 

@@ -29,20 +29,21 @@ void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
 }  // namespace
 
 VelocityStepper::VelocityStepper(const VelocityStepperParams& params) : params_(params) {
+  if (params.compliant_contact)
+    compliant_ = std::make_unique<CompliantContact>(
+        nao_, CompliantContactParams{params.ground_friction, params.ball_restitution});
   nao_.finish();
+  if (compliant_) compliant_->finish();
   state_ = nao_.defaultState();
   n_ = nao_.matter.getNumMobilities();
   J_.setZero(kMaxRows, n_);
-  W_.setZero(n_, kMaxRows);
-  m_inverse_.setZero(n_, n_);
-  schur_.setZero(kMaxRows, kMaxRows);
-  joint_coupling_.setZero(kJoints, kMaxRows);
-  joint_inverse_mass_.setZero(kJoints, kJoints);
+  M_.setZero(n_, n_);
   v_.setZero(n_);
   lambda_.setZero(kMaxRows);
   offset_.setZero(kMaxRows);
   w_.setZero(kMaxRows);
-  joint_impulse_.setZero(kJoints);
+  joint_of_coordinate_.assign(std::size_t(n_), -1);
+  for (std::size_t j = 0; j < kJointCount; ++j) joint_of_coordinate_[std::size_t(int(nao_.joint_u[j]))] = int(j);
   warm_.assign(kLimitSlot + 2 * kJoints, 0.0);
   rows_.reserve(kMaxRows);
   contacts_.reserve(64);
@@ -52,8 +53,6 @@ VelocityStepper::VelocityStepper(const VelocityStepperParams& params) : params_(
 
 // The normal and two tangent rows of a contact: the relative velocity of the two bodies' points
 // at the contact along each direction. One station Jacobian per body serves all three.
-// After a reset or a beam nothing of the last step carries over: an experiment's result must
-// not depend on what the instance ran before.
 void VelocityStepper::changed() {
   std::fill(warm_.begin(), warm_.end(), 0.0);
   readings_ = CycleReadings{};
@@ -105,10 +104,24 @@ void VelocityStepper::addContactRows(const Contact& contact, double h) {
   rows_.push_back({0, normal, mu, 3 * contact.id + 2});
 }
 
-void VelocityStepper::cycle(const JointVelocities& command, double h) {
-  const MultibodySystem& system = nao_.system;
-  system.realize(state_, Stage::Acceleration);
+void VelocityStepper::cycle(const JointVelocities& command, double cycle_s) {
+  nao_.system.realize(state_, Stage::Velocity);
   const Vec3 torso_velocity_before = nao_.bodies[0].getBodyOriginVelocity(state_);
+  const int substeps = compliant_ ? std::max(1, int(std::lround(cycle_s / params_.compliant_step_s))) : 1;
+  for (int k = 0; k < substeps; ++k) step(command, cycle_s / substeps);
+  readings_.torso_acceleration_m_s2 =
+      (nao_.bodies[0].getBodyOriginVelocity(state_) - torso_velocity_before) / cycle_s;
+  if (compliant_) {
+    nao_.system.realize(state_, Stage::Dynamics);
+    compliant_->measureFeet(state_, readings_.left_foot, readings_.right_foot);
+  } else {
+    measureFeet(cycle_s);
+  }
+}
+
+void VelocityStepper::step(const JointVelocities& command, double h) {
+  const MultibodySystem& system = nao_.system;
+  system.realize(state_, Stage::Acceleration);  // compliant contact forces are in udot
 
   // The unconstrained velocity: gravity and the velocity-dependent forces over one step.
   const Vector& u = state_.getU();
@@ -121,13 +134,14 @@ void VelocityStepper::cycle(const JointVelocities& command, double h) {
     for (int k = 3; k < 6; ++k) v_[first + k] /= 1 + h * params_.ball_linear_drag / kBallMass_kg;
   }
 
-  nao_.matter.calcMInv(state_, simtk_m_inverse_);
+  nao_.matter.calcM(state_, simtk_m_);
   for (int r = 0; r < n_; ++r)
-    for (int c = 0; c < n_; ++c) m_inverse_(r, c) = simtk_m_inverse_(r, c);
+    for (int c = 0; c < n_; ++c) M_(r, c) = simtk_m_(r, c);
 
   rows_.clear();
   contact_first_row_.clear();
-  detectContacts(nao_, state_, params_.margins, contacts_);
+  contacts_.clear();
+  if (!compliant_) detectContacts(nao_, state_, params_.margins, contacts_);
   for (const Contact& contact : contacts_) addContactRows(contact, h);
 
   // Motor targets, never past a limit: a joint at a stop is held there (ODE's stops, simplified).
@@ -151,84 +165,91 @@ void VelocityStepper::cycle(const JointVelocities& command, double h) {
   nao_.matter.normalizeQuaternions(state_);
   state_.updTime() += h;
   system.realize(state_, Stage::Velocity);
-
-  readings_.torso_acceleration_m_s2 = (nao_.bodies[0].getBodyOriginVelocity(state_) - torso_velocity_before) / h;
-  measureFeet(h);
 }
 
-// Motor rows E (unit rows on the joint speeds) are equalities J_E v+ = target; contact rows C
-// are solved on the Schur complement S = A_CC - A_CE A_EE^-1 A_EC, A = J M^-1 J^T.
+// Motor rows are equalities v+_E = t_E on the joint speeds (E). With Delta = v+ - v*:
+//   M_rr Delta_r + M_rE Delta_E = J_rT lambda + p      (p: impulses of saturated motors)
+//   lambda_E = M_Er Delta_r + M_EE Delta_E - J_ET lambda
+// so the contact velocities are w = offset + S lambda with S = J_r M_rr^-1 J_rT.
 void VelocityStepper::solve(const JointVelocities& motor_target, double motor_impulse, double h) {
   int m = static_cast<int>(rows_.size());
-  W_.leftCols(m).noalias() = m_inverse_ * J_.topRows(m).transpose();
   for (int i = 0; i < m; ++i) lambda_[i] = warm_[static_cast<std::size_t>(rows_[static_cast<std::size_t>(i)].cache)];
-
   std::array<bool, kJointCount> saturated{};
   std::array<double, kJointCount> fixed_impulse{};
-  Eigen::VectorXd v_free = v_;
-  std::vector<int> free_joints;
+  const Eigen::VectorXd v_star = v_;
+
   for (int pass = 0; pass < kSaturationPasses; ++pass) {
-    free_joints.clear();
-    for (int j = 0; j < kJoints; ++j)
-      if (!saturated[std::size_t(j)]) free_joints.push_back(j);
-    const int e = static_cast<int>(free_joints.size());
-    auto J = J_.topRows(m);
-    auto W = W_.leftCols(m);
-
-    // v0: the unconstrained velocity plus the impulses of saturated motors.
-    Eigen::VectorXd v0 = v_free;
-    for (int j = 0; j < kJoints; ++j)
-      if (saturated[std::size_t(j)]) v0 += m_inverse_.col(int(nao_.joint_u[std::size_t(j)])) * fixed_impulse[std::size_t(j)];
-
-    auto A_EE = joint_inverse_mass_.topLeftCorner(e, e);
-    auto A_EC = joint_coupling_.topLeftCorner(e, m);
-    Eigen::VectorXd d_E(e);
-    for (int a = 0; a < e; ++a) {
-      const int ua = int(nao_.joint_u[std::size_t(free_joints[std::size_t(a)])]);
-      for (int b = 0; b < e; ++b) A_EE(a, b) = m_inverse_(ua, int(nao_.joint_u[std::size_t(free_joints[std::size_t(b)])]));
-      A_EE(a, a) += params_.regularization;
-      A_EC.row(a) = W.row(ua);
-      d_E[a] = motor_target[std::size_t(free_joints[std::size_t(a)])] - v0[ua];
+    free_.clear();
+    prescribed_.clear();
+    for (int k = 0; k < n_; ++k) {
+      const int joint = joint_of_coordinate_[std::size_t(k)];
+      (joint >= 0 && !saturated[std::size_t(joint)] ? prescribed_ : free_).push_back(k);
     }
-    const Eigen::LLT<Eigen::MatrixXd> K(A_EE);
-    const Eigen::MatrixXd K_inv_A_EC = K.solve(A_EC);
-    const Eigen::VectorXd K_inv_d = K.solve(d_E);
-    auto S = schur_.topLeftCorner(m, m);
-    S.noalias() = J * W;
-    S.noalias() -= A_EC.transpose() * K_inv_A_EC;
-    for (int i = 0; i < m; ++i) S(i, i) += params_.regularization;
-    offset_.head(m).noalias() = J * v0;
-    offset_.head(m).noalias() += A_EC.transpose() * K_inv_d;
+    const int nr = static_cast<int>(free_.size()), ne = static_cast<int>(prescribed_.size());
+    M_rr_.resize(nr, nr);
+    M_rE_.resize(nr, ne);
+    J_r_.resize(m, nr);
+    J_E_.resize(m, ne);
+    Eigen::VectorXd delta_E(ne), rhs_r(nr), target_E(ne);
+    for (int a = 0; a < nr; ++a) {
+      const int ka = free_[std::size_t(a)];
+      for (int b = 0; b < nr; ++b) M_rr_(a, b) = M_(ka, free_[std::size_t(b)]);
+      for (int b = 0; b < ne; ++b) M_rE_(a, b) = M_(ka, prescribed_[std::size_t(b)]);
+      for (int i = 0; i < m; ++i) J_r_(i, a) = J_(i, ka);
+      const int joint = joint_of_coordinate_[std::size_t(ka)];
+      rhs_r[a] = joint >= 0 ? fixed_impulse[std::size_t(joint)] : 0.0;
+    }
+    for (int b = 0; b < ne; ++b) {
+      const int kb = prescribed_[std::size_t(b)];
+      target_E[b] = motor_target[std::size_t(joint_of_coordinate_[std::size_t(kb)])];
+      delta_E[b] = target_E[b] - v_star[kb];
+      for (int i = 0; i < m; ++i) J_E_(i, b) = J_(i, kb);
+    }
+    rhs_r.noalias() -= M_rE_ * delta_E;
+    M_rr_factor_.compute(M_rr_);
+    Y_ = M_rr_factor_.solve(J_r_.transpose());  // nr x m
+    Eigen::VectorXd base_r = M_rr_factor_.solve(rhs_r);
+    for (int a = 0; a < nr; ++a) base_r[a] += v_star[free_[std::size_t(a)]];
+    schur_.noalias() = J_r_ * Y_;
+    for (int i = 0; i < m; ++i) schur_(i, i) += params_.regularization;
+    offset_.head(m).noalias() = J_r_ * base_r;
+    offset_.head(m).noalias() += J_E_ * target_E;
 
     gaussSeidel(m);
 
-    const Eigen::VectorXd lambda_E = K_inv_d - K_inv_A_EC * lambda_.head(m);
+    const Eigen::VectorXd v_r = base_r + Y_ * lambda_.head(m);
+    Eigen::VectorXd delta_r = v_r;
+    for (int a = 0; a < nr; ++a) delta_r[a] -= v_star[free_[std::size_t(a)]];
+    const Eigen::VectorXd lambda_E =
+        M_rE_.transpose() * delta_r + M_EE(delta_E) - J_E_.transpose() * lambda_.head(m);
+
     bool newly_saturated = false;
-    for (int a = 0; a < e; ++a) {
-      const std::size_t j = std::size_t(free_joints[std::size_t(a)]);
-      joint_impulse_[int(j)] = lambda_E[a];
-      if (std::abs(lambda_E[a]) > motor_impulse) {
+    if (pass + 1 < kSaturationPasses)
+      for (int b = 0; b < ne; ++b) {
+        if (std::abs(lambda_E[b]) <= motor_impulse) continue;
+        const std::size_t j = std::size_t(joint_of_coordinate_[std::size_t(prescribed_[std::size_t(b)])]);
         saturated[j] = true;
-        fixed_impulse[j] = std::copysign(motor_impulse, lambda_E[a]);
-        joint_impulse_[int(j)] = fixed_impulse[j];
+        fixed_impulse[j] = std::copysign(motor_impulse, lambda_E[b]);
         newly_saturated = true;
         m = addStopRows(j, m, h);  // a joint its motor cannot hold still has its stops
       }
-    }
-    if (!newly_saturated || pass + 1 == kSaturationPasses) {
-      // The final velocity from all impulses.
-      v_ = v0;
-      v_.noalias() += W_.leftCols(m) * lambda_.head(m);
-      for (int a = 0; a < e; ++a) {
-        const std::size_t j = std::size_t(free_joints[std::size_t(a)]);
-        if (!saturated[j]) v_ += m_inverse_.col(int(nao_.joint_u[j])) * lambda_E[a];
-        else v_ += m_inverse_.col(int(nao_.joint_u[j])) * fixed_impulse[j];
-      }
+    if (!newly_saturated) {
+      for (int a = 0; a < nr; ++a) v_[free_[std::size_t(a)]] = v_r[a];
+      for (int b = 0; b < ne; ++b) v_[prescribed_[std::size_t(b)]] = target_E[b];
       break;
     }
   }
   std::fill(warm_.begin(), warm_.end(), 0.0);
   for (int i = 0; i < m; ++i) warm_[static_cast<std::size_t>(rows_[static_cast<std::size_t>(i)].cache)] = lambda_[i];
+}
+
+// M_EE times a vector over the prescribed coordinates.
+Eigen::VectorXd VelocityStepper::M_EE(const Eigen::VectorXd& x) const {
+  const int ne = static_cast<int>(prescribed_.size());
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(ne);
+  for (int a = 0; a < ne; ++a)
+    for (int b = 0; b < ne; ++b) out[a] += M_(prescribed_[std::size_t(a)], prescribed_[std::size_t(b)]) * x[b];
+  return out;
 }
 
 // One-sided rows +u >= (lo - q)/h near the lower stop, -u >= (q - hi)/h near the upper one.
@@ -240,7 +261,6 @@ int VelocityStepper::addStopRows(std::size_t joint, int m, double h) {
     if (gap > kLimitMargin_rad || m >= kMaxRows) continue;
     J_.row(m).setZero();
     J_(m, uj) = sign;
-    W_.col(m) = sign * m_inverse_.col(uj);
     const double target = gap > 0 ? -gap / h : -params_.penetration_recovery * gap / h;
     rows_.push_back({target, -1, 0, kLimitSlot + 2 * int(joint) + side});
     lambda_[m] = warm_[std::size_t(rows_.back().cache)];

@@ -1,9 +1,16 @@
-// The fast mode: a velocity-level time stepper on Simbody's public API (PLATFORM-NOTES item 9).
-// Each step solves together:
+// The NAO's world advanced one 20 ms agent cycle at a time by a velocity-level time stepper on
+// Simbody's public API (PLATFORM-NOTES item 9). Two contact models:
+//  - rigid (the fast mode): one step per cycle, like SimSpark's ODE, contacts as rows below;
+//  - compliant (the reference): Simbody's compliant contact forces (compliant_contact.hpp)
+//    in the unconstrained velocity, with small substeps and no contact rows.
+// The joint motors are the same in both. Each step solves together:
 //  - one row per joint motor, as ODE's hinge motor that SimSpark's effectors drive: it brings
 //    the joint speed to the commanded speed (never past a joint limit), its impulse bounded by
-//    h * torque limit. These rows are eliminated exactly (a Schur complement); a motor that
-//    would need more than its limit is pinned at the limit and the rest solved again.
+//    h * torque limit. These rows are eliminated exactly: with the joint speeds prescribed,
+//    the contacts only move the free coordinates (the torso's 6 and the ball's 6), whose mass
+//    matrix block M_rr is all the solve needs (a Schur complement). A motor that would need
+//    more than its limit is pinned at the limit, its joint joins the free coordinates with its
+//    stops, and the rest is solved again.
 //  - per contact, a normal row (impulse >= 0, a speculative gap, a small penetration
 //    correction, restitution for the ball) and two friction rows (|impulse| <= mu * normal),
 //    by projected Gauss-Seidel on the Schur complement, warm-started from the last step.
@@ -16,8 +23,8 @@
 #include <memory>
 #include <vector>
 
+#include "compliant_contact.hpp"
 #include "contact_detection.hpp"
-#include "stepper.hpp"
 
 namespace skillforge::simbody {
 
@@ -35,16 +42,30 @@ struct VelocityStepperParams {
   double penetration_recovery = 0.2;  // fraction of a penetration undone per step (ODE's ERP)
   double regularization = 1e-6;       // added to each row's effective inverse mass
   ContactMargins margins;
+  bool compliant_contact = false;     // the reference mode
+  double compliant_step_s = 0.0005;   // its substep
 };
 
-class VelocityStepper final : public Stepper {
+struct CycleReadings {
+  FootPressure left_foot, right_foot;   // in each foot's frame (x forward, y left, z up)
+  SimTK::Vec3 torso_acceleration_m_s2;  // world frame, over the last cycle
+};
+
+class VelocityStepper {
  public:
   explicit VelocityStepper(const VelocityStepperParams& params);
-  const NaoSystem& nao() const override { return nao_; }
-  SimTK::State& state() override { return state_; }
-  void changed() override;
-  void cycle(const JointVelocities& command, double cycle_s) override;
-  const CycleReadings& readings() const override { return readings_; }
+  VelocityStepper(const VelocityStepper&) = delete;
+  VelocityStepper& operator=(const VelocityStepper&) = delete;
+
+  const NaoSystem& nao() const { return nao_; }
+  // The current state; it may be changed between cycles (beam, ball), then call changed().
+  SimTK::State& state() { return state_; }
+  // After a reset or a beam nothing of the last step carries over: an experiment's result must
+  // not depend on what the instance ran before.
+  void changed();
+  // One agent cycle: joint speed targets (rad/s), already clamped to the joint speed limit.
+  void cycle(const JointVelocities& command, double cycle_s);
+  const CycleReadings& readings() const { return readings_; }
 
  private:
   struct Row {              // a contact row, or a joint stop
@@ -53,15 +74,18 @@ class VelocityStepper final : public Stepper {
     double friction = 0;
     int cache = -1;         // warm-start slot
   };
+  void step(const JointVelocities& command, double h);
   void addContactRows(const Contact& contact, double h);
   void contactRows(const Contact& contact, const SimTK::Vec3 (&directions)[3], int first_row);
   void solve(const JointVelocities& motor_target, double motor_impulse, double h);
   int addStopRows(std::size_t joint, int m, double h);
   void gaussSeidel(int m);
+  Eigen::VectorXd M_EE(const Eigen::VectorXd& x) const;
   void measureFeet(double h);
 
   VelocityStepperParams params_;
   NaoSystem nao_;
+  std::unique_ptr<CompliantContact> compliant_;  // the reference mode only
   SimTK::State state_;
   int n_ = 0;  // mobilities
   CycleReadings readings_;
@@ -70,12 +94,14 @@ class VelocityStepper final : public Stepper {
   std::vector<Row> rows_;
   std::vector<int> contact_first_row_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_;  // rows x n, first rows_.size() used
-  Eigen::MatrixXd W_;        // n x rows: M^-1 J^T
-  Eigen::MatrixXd m_inverse_;
-  Eigen::MatrixXd schur_, joint_coupling_, joint_inverse_mass_;  // S, A_EC, A_EE
-  Eigen::VectorXd v_, lambda_, offset_, w_, joint_impulse_;
+  Eigen::MatrixXd M_;        // n x n mass matrix
+  Eigen::MatrixXd M_rr_, M_rE_, J_r_, J_E_, Y_, schur_;  // the blocks of one solve
+  Eigen::LLT<Eigen::MatrixXd> M_rr_factor_;
+  Eigen::VectorXd v_, lambda_, offset_, w_;
+  std::vector<int> free_, prescribed_;    // coordinates: free (r) and prescribed joint speeds (E)
+  std::vector<int> joint_of_coordinate_;  // by mobility: its joint, or -1 (torso, ball)
   std::vector<double> warm_;  // last step's contact impulses by slot
-  SimTK::Matrix simtk_m_inverse_;
+  SimTK::Matrix simtk_m_;
   SimTK::RowVector_<SimTK::Vec3> station_jacobian_;
   SimTK::Vector u_, qdot_;
 };

@@ -1,0 +1,65 @@
+// `skillforge run`, as a user calls it on the shipped configs.
+#include <nlohmann/json.hpp>
+
+#include "cli_expect.hpp"
+#include "run_command.hpp"
+
+namespace skillforge::test {
+namespace {
+
+std::string shippedConfig(const std::string& name) { return std::string(kSourceDir) + "/configs/" + name; }
+
+TEST(RunCommand, PrintsEveryExperimentsDataAsJson) {
+  const auto r = runSkillforge("run '" + shippedConfig("kicks/side_kick_left.cfg") + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto all = nlohmann::json::parse(r.out);
+  ASSERT_EQ(all.size(), 1u);
+  const auto& d = all[0];
+  EXPECT_TRUE(d["failure"].is_null());
+  for (const char* key : {"behaviour_duration_s", "stabilization_time_s", "agent_initial_orientation_deg",
+                          "agent_final_orientation_deg", "simulation_time_s"})
+    EXPECT_TRUE(d[key].is_number()) << key;
+  EXPECT_TRUE(d["fell"].is_boolean());
+  for (const char* key : {"agent_initial_position_m", "agent_final_position_m", "agent_displacement_m",
+                          "ball_initial_position_m", "ball_final_position_m", "ball_displacement_m"})
+    for (const char* axis : {"x", "y", "z"}) EXPECT_TRUE(d[key][axis].is_number()) << key << '.' << axis;
+  EXPECT_GT(d["ball_displacement_m"]["y"].get<double>(), 1.0);
+}
+
+TEST(RunCommand, ASeedOverrideRepeatsARunExactly) {
+  const std::string args = "run '" + shippedConfig("kicks/forward_kick_right.cfg") + "' --json --seed 5";
+  const auto a = runSkillforge(args), b = runSkillforge(args);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(RunCommand, WritesTheTraceAndThePicture) {
+  const auto dir = testDir();
+  const auto r = runSkillforge("run '" + shippedConfig("simulation/stand.cfg") + "' --trace '" +
+                               (dir / "trace.csv").string() + "' --plot '" + (dir / "paths.svg").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string trace = readFile(dir / "trace.csv");
+  EXPECT_EQ(trace.rfind("time_s,torso_x_m", 0), 0u);
+  EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 500);  // 10 s of 20 ms cycles
+  const std::string svg = readFile(dir / "paths.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("torso"), std::string::npos);
+}
+
+TEST(RunCommand, AMissingBehaviourFileIsOneLineNamingIt) {
+  const auto dir = testDir();
+  const auto file = writeConfig(dir, "missing.cfg", "behaviour = { file = \"nowhere.xml\"; };\n");
+  const auto r = runSkillforge("run '" + file + "'");
+  expectOneLineError(r, 2, {(dir / "nowhere.xml").string() + ": cannot read the behaviour file"});
+}
+
+TEST(RunCommand, AnUnknownBehaviourTypeSuggestsTheKnownModels) {
+  const auto dir = testDir();
+  writeConfig(dir, "odd.xml", "<behavior name=\"Odd\" type=\"SlotBehaviour\"><slot delta=\"0.1\"/></behavior>\n");
+  const auto file = writeConfig(dir, "odd.cfg", "behaviour = { file = \"odd.xml\"; };\n");
+  const auto r = runSkillforge("run '" + file + "'");
+  expectOneLineError(r, 2, {"slotbehaviour", "slot"});
+}
+
+}  // namespace
+}  // namespace skillforge::test
