@@ -53,6 +53,8 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+add_subdirectory(simbody_internal)
+
 add_test(NAME structure.include_boundaries
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/structure/include_boundaries.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME examples.third_party_optimizer

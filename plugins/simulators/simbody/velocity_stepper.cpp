@@ -34,6 +34,7 @@ VelocityStepper::VelocityStepper(const VelocityStepperParams& params) : params_(
         nao_, CompliantContactParams{params.ground_friction, params.ball_restitution});
   nao_.finish();
   if (compliant_) compliant_->finish();
+  tree_ = std::make_unique<TreeKinematics>(nao_);
   state_ = nao_.defaultState();
   n_ = nao_.matter.getNumMobilities();
   J_.setZero(kMaxRows, n_);
@@ -58,19 +59,14 @@ void VelocityStepper::changed() {
   readings_ = CycleReadings{};
 }
 
+// The normal and two tangent rows of a contact: the relative velocity of the two bodies' points
+// at the contact along each direction.
 void VelocityStepper::contactRows(const Contact& contact, const Vec3 (&directions)[3], int first_row) {
-  for (int d = 0; d < 3; ++d) J_.row(first_row + d).setZero();
-  const MobilizedBodyIndex ground = nao_.matter.getGround().getMobilizedBodyIndex();
-  for (const auto& [body, sign] : {std::pair{contact.body_a, 1.0}, std::pair{contact.body_b, -1.0}}) {
-    if (body == ground) continue;
-    const MobilizedBody& mobod = nao_.matter.getMobilizedBody(body);
-    const Vec3 station = mobod.findStationAtGroundPoint(state_, contact.point_m);
-    nao_.matter.calcStationJacobian(state_, body, station, station_jacobian_);
-    for (int k = 0; k < n_; ++k) {
-      const Vec3& column = station_jacobian_[k];
-      if (column[0] == 0 && column[1] == 0 && column[2] == 0) continue;  // a joint not on its path
-      for (int d = 0; d < 3; ++d) J_(first_row + d, k) += sign * dot(directions[d], column);
-    }
+  for (int d = 0; d < 3; ++d) {
+    auto row = J_.row(first_row + d);
+    row.setZero();
+    tree_->addPointVelocityRow(contact.body_a, contact.point_m, directions[d], 1.0, row);
+    tree_->addPointVelocityRow(contact.body_b, contact.point_m, directions[d], -1.0, row);
   }
 }
 
@@ -134,9 +130,8 @@ void VelocityStepper::step(const JointVelocities& command, double h) {
     for (int k = 3; k < 6; ++k) v_[first + k] /= 1 + h * params_.ball_linear_drag / kBallMass_kg;
   }
 
-  nao_.matter.calcM(state_, simtk_m_);
-  for (int r = 0; r < n_; ++r)
-    for (int c = 0; c < n_; ++c) M_(r, c) = simtk_m_(r, c);
+  tree_->update(state_);
+  tree_->massMatrix(M_);
 
   rows_.clear();
   contact_first_row_.clear();

@@ -25,6 +25,7 @@
 
 #include "compliant_contact.hpp"
 #include "contact_detection.hpp"
+#include "tree_kinematics.hpp"
 
 namespace skillforge::simbody {
 
@@ -86,6 +87,7 @@ class VelocityStepper {
   VelocityStepperParams params_;
   NaoSystem nao_;
   std::unique_ptr<CompliantContact> compliant_;  // the reference mode only
+  std::unique_ptr<TreeKinematics> tree_;
   SimTK::State state_;
   int n_ = 0;  // mobilities
   CycleReadings readings_;
@@ -101,8 +103,6 @@ class VelocityStepper {
   std::vector<int> free_, prescribed_;    // coordinates: free (r) and prescribed joint speeds (E)
   std::vector<int> joint_of_coordinate_;  // by mobility: its joint, or -1 (torso, ball)
   std::vector<double> warm_;  // last step's contact impulses by slot
-  SimTK::Matrix simtk_m_;
-  SimTK::RowVector_<SimTK::Vec3> station_jacobian_;
   SimTK::Vector u_, qdot_;
 };
 
