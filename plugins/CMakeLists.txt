@@ -1,6 +1,12 @@
 # Every plugin is a folder under its kind; each folder's CMakeLists.txt is one
 # skillforge_add_plugin() call, exactly as a third party writes it.
 add_subdirectory(optimizers/random)
+add_subdirectory(optimizers/hc)
+add_subdirectory(optimizers/hcr)
+add_subdirectory(optimizers/sa)
+add_subdirectory(optimizers/ga)
+add_subdirectory(optimizers/tabu)
+add_subdirectory(optimizers/cmaes)
 add_subdirectory(executors/serial)
 add_subdirectory(skills/common)
 add_subdirectory(skills/step)

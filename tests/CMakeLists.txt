@@ -38,18 +38,21 @@ add_executable(skillforge_tests
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
   behaviours/shipped_behaviours_test.cpp
+  optimizers/optimizer_test.cpp
   simulation/nao_model_test.cpp
   simulation/simbody_bad_input_test.cpp
   simulation/simbody_determinism_test.cpp
   simulation/simbody_physics_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
-target_include_directories(skillforge_tests PRIVATE support cli skills simulation ${CMAKE_CURRENT_BINARY_DIR}/generated
+target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
 target_link_libraries(skillforge_tests PRIVATE skillforge_kernel GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
+                 skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
+                 skillforge_optimizer_tabu skillforge_optimizer_cmaes
                  ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -1,0 +1,55 @@
+// The thesis's neighbourhood (§3.3.4): a neighbour changes every variable by a random amount in
+// [minChange, maxChange] for angles (and other reals) and [minChangeDelta, maxChangeDelta] for
+// durations, then is clamped to the bounds. Shared by the local-search optimizers.
+#pragma once
+
+#include <algorithm>
+#include <string>
+
+#include <skillforge/skillforge.hpp>
+
+namespace skillforge::optimizers {
+
+struct ChangeRanges {
+  double min_change = -5.0, max_change = 5.0;             // angles and reals
+  double min_change_delta = -0.3, max_change_delta = 0.3;  // durations, s
+
+  static SettingsSchema schema() {
+    return {
+        {"minChange", Value(-5.0), "smallest change of an angle (deg) or real in a neighbour (negative)", -1e9, 0},
+        {"maxChange", Value(5.0), "largest change of an angle (deg) or real in a neighbour (positive)", 0, 1e9},
+        {"minChangeDelta", Value(-0.3), "smallest change of a duration in a neighbour, s (negative)", -1e9, 0},
+        {"maxChangeDelta", Value(0.3), "largest change of a duration in a neighbour, s (positive)", 0, 1e9},
+    };
+  }
+  static ChangeRanges from(const Settings& s) {
+    ChangeRanges r{s.real("minChange"), s.real("maxChange"), s.real("minChangeDelta"), s.real("maxChangeDelta")};
+    if (r.max_change - r.min_change <= 0 || r.max_change_delta - r.min_change_delta <= 0)
+      throw InputError(s.at("maxChange").where.describe() +
+                       ": the change ranges are empty: minChange < maxChange and minChangeDelta < maxChangeDelta");
+    return r;
+  }
+  double lower(const ParameterSpec& p) const { return p.kind == ParameterKind::Duration ? min_change_delta : min_change; }
+  double upper(const ParameterSpec& p) const { return p.kind == ParameterKind::Duration ? max_change_delta : max_change; }
+  // A parameter's natural step: half its change range. Distances are measured in these.
+  double scale(const ParameterSpec& p) const { return 0.5 * (upper(p) - lower(p)); }
+};
+
+inline ParameterVector neighbour(const SearchSpace& space, const ParameterVector& x, const ChangeRanges& r,
+                                 Random& random) {
+  ParameterVector y = x;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += random.uniform(r.lower(space[i]), r.upper(space[i]));
+  return clampToBounds(space, y);
+}
+
+// A schema made of several.
+inline SettingsSchema operator+(SettingsSchema a, const SettingsSchema& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+inline void requireParameters(const SearchSpace& space, const char* who) {
+  if (space.empty()) throw InputError(std::string(who) + " needs at least one parameter to optimize");
+}
+
+}  // namespace skillforge::optimizers

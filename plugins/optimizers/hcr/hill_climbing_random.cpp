@@ -1,0 +1,50 @@
+// Hill Climbing Random (thesis §3.3.5.1): each iteration tries `batch` random neighbours of the
+// current solution and moves to the best of them if it is better.
+#include "local_search.hpp"
+#include "neighbourhood.hpp"
+
+namespace {
+using namespace skillforge;
+using namespace skillforge::optimizers;
+
+class HillClimbingRandom final : public Optimizer {
+ public:
+  static SettingsSchema schema() {
+    return ChangeRanges::schema() +
+           SettingsSchema{{"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000}};
+  }
+  explicit HillClimbingRandom(const OptimizerContext& c)
+      : space_(c.space), ranges_(ChangeRanges::from(c.settings)),
+        batch_(static_cast<std::size_t>(c.settings.integer("batch"))), random_(c.seed) {
+    requireParameters(space_, "hcr");
+    current_.x = initialPoint(space_);
+  }
+
+  std::vector<ParameterVector> ask() override {
+    if (!started_) return {current_.x};
+    std::vector<ParameterVector> batch;
+    for (std::size_t k = 0; k < batch_; ++k) batch.push_back(neighbour(space_, current_.x, ranges_, random_));
+    return batch;
+  }
+
+  void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    const std::size_t b = bestIndex(fitness);
+    if (!started_ || fitness[b] > current_.fitness) current_ = {candidates[b], fitness[b]};
+    started_ = true;
+  }
+
+  std::string status() const override { return "current=" + describe(current_.fitness); }
+
+ private:
+  SearchSpace space_;
+  ChangeRanges ranges_;
+  std::size_t batch_;
+  Random random_;
+  Scored current_;
+  bool started_ = false;
+};
+
+}  // namespace
+
+SKILLFORGE_OPTIMIZER_PLUGIN(HillClimbingRandom, "hcr", "1.0.0",
+                            "Hill Climbing Random (thesis): move to a better random neighbour")

@@ -1,0 +1,111 @@
+// Tabu Search (thesis §3.3.5.2): Hill Climbing Random that never evaluates a solution like one
+// it has already tried. The tried solutions are kept in a list of `listsize` (oldest out first).
+//
+// "Like": the thesis compared solutions by the sum of their differences under a threshold,
+// mixing degrees and seconds; on a sensitive kick that threw away good neighbours. Here, by
+// default, two solutions are alike when every parameter differs by less than `threshold` of its
+// own step (half its change range): scale-aware. similarity = "sum" restores the thesis's test.
+#include <cmath>
+#include <deque>
+
+#include "local_search.hpp"
+#include "neighbourhood.hpp"
+
+namespace {
+using namespace skillforge;
+using namespace skillforge::optimizers;
+
+class TabuSearch final : public Optimizer {
+ public:
+  static SettingsSchema schema() {
+    return ChangeRanges::schema() + SettingsSchema{
+        {"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000},
+        {"listsize", Value(1000), "how many tried solutions the tabu list keeps", 1, 1000000},
+        {"similarity", Value("normalized"),
+         "\"normalized\": alike when every parameter differs by less than threshold x its step; "
+         "\"sum\": the thesis's test, alike when the sum of the differences is under threshold"},
+        {"threshold", Value(0.05), "how close two solutions must be to count as the same", 0, 1e9},
+        {"maxTries", Value(100), "neighbours drawn before accepting a tabu one anyway", 1, 100000},
+    };
+  }
+  explicit TabuSearch(const OptimizerContext& c)
+      : space_(c.space), ranges_(ChangeRanges::from(c.settings)),
+        batch_(static_cast<std::size_t>(c.settings.integer("batch"))),
+        listsize_(static_cast<std::size_t>(c.settings.integer("listsize"))),
+        threshold_(c.settings.real("threshold")),
+        max_tries_(static_cast<int>(c.settings.integer("maxTries"))), random_(c.seed) {
+    requireParameters(space_, "tabu");
+    const Value& similarity = c.settings.at("similarity");
+    if (similarity.asString() != "normalized" && similarity.asString() != "sum")
+      throw InputError(similarity.where.describe() + ": 'similarity' must be \"normalized\" or \"sum\", not \"" +
+                       similarity.asString() + "\"");
+    sum_test_ = similarity.asString() == "sum";
+    current_.x = initialPoint(space_);
+  }
+
+  std::vector<ParameterVector> ask() override {
+    if (!started_) return {current_.x};
+    std::vector<ParameterVector> batch;
+    for (std::size_t k = 0; k < batch_; ++k) {
+      ParameterVector y;
+      int tries = 0;
+      do {
+        y = neighbour(space_, current_.x, ranges_, random_);
+      } while (isTabu(y, batch) && ++tries < max_tries_);
+      if (tries > 0) rejected_ += tries;
+      batch.push_back(std::move(y));
+    }
+    return batch;
+  }
+
+  void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    for (const auto& x : candidates) {
+      tabu_.push_back(x);
+      if (tabu_.size() > listsize_) tabu_.pop_front();
+    }
+    const std::size_t b = bestIndex(fitness);
+    if (!started_ || fitness[b] > current_.fitness) current_ = {candidates[b], fitness[b]};
+    started_ = true;
+  }
+
+  std::string status() const override {
+    return "current=" + describe(current_.fitness) + " tabu=" + std::to_string(tabu_.size()) +
+           " rejected=" + std::to_string(rejected_);
+  }
+
+ private:
+  bool alike(const ParameterVector& a, const ParameterVector& b) const {
+    if (sum_test_) {
+      double sum = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - b[i]);
+      return sum < threshold_;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::abs(a[i] - b[i]) >= threshold_ * ranges_.scale(space_[i])) return false;
+    return true;
+  }
+  bool isTabu(const ParameterVector& y, const std::vector<ParameterVector>& batch) const {
+    for (const auto& x : tabu_)
+      if (alike(x, y)) return true;
+    for (const auto& x : batch)
+      if (alike(x, y)) return true;
+    return false;
+  }
+
+  SearchSpace space_;
+  ChangeRanges ranges_;
+  std::size_t batch_, listsize_;
+  double threshold_;
+  int max_tries_;
+  bool sum_test_ = false;
+  Random random_;
+  Scored current_;
+  bool started_ = false;
+  std::deque<ParameterVector> tabu_;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace
+
+SKILLFORGE_OPTIMIZER_PLUGIN(TabuSearch, "tabu", "1.0.0",
+                            "Tabu Search (thesis): Hill Climbing Random that never retries a solution")

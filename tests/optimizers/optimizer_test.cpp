@@ -1,0 +1,156 @@
+// Each optimizer plugin on analytic functions: it converges, it keeps its promises (elitism,
+// tabu, the annealing acceptance rule), and a seed repeats it exactly.
+#include <Eigen/Dense>
+
+#include "config_file.hpp"
+#include "optimizer_fixture.hpp"
+#include "plugin_selection.hpp"
+
+namespace skillforge::test {
+namespace {
+
+struct Case {
+  std::string name, settings;
+  std::size_t budget;
+  double reach;  // the sphere's best fitness must beat this (the start is -160)
+};
+
+class EveryOptimizer : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EveryOptimizer, ConvergesOnASphereWithinItsBudget) {
+  const Case& c = GetParam();
+  OptimizerRun run(c.name, box(10, 5.0), c.settings);
+  EXPECT_GT(run.run(sphere, c.budget), c.reach);
+}
+
+TEST_P(EveryOptimizer, StartsFromTheStartingPoint) {
+  const Case& c = GetParam();
+  OptimizerRun run(c.name, box(3, 2.5), c.settings);
+  run.run(sphere, 1);
+  ASSERT_FALSE(run.evaluated.empty());
+  EXPECT_EQ(run.evaluated.front().first, ParameterVector(3, 2.5));
+}
+
+TEST_P(EveryOptimizer, StaysInsideTheBounds) {
+  const Case& c = GetParam();
+  OptimizerRun run(c.name, box(4, 0.9, 0.0, 1.0), c.settings);  // the optimum (1, ...) is on the edge
+  run.run([](const ParameterVector& x) { return sphere(x) + 100 * x[0]; }, 400);
+  for (const auto& [x, f] : run.evaluated)
+    for (double v : x) ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
+}
+
+TEST_P(EveryOptimizer, TheSameSeedRepeatsTheRunExactly) {
+  const Case& c = GetParam();
+  OptimizerRun a(c.name, box(5, 4.0), c.settings, 9), b(c.name, box(5, 4.0), c.settings, 9),
+      other(c.name, box(5, 4.0), c.settings, 10);
+  a.run(sphere, 300);
+  b.run(sphere, 300);
+  other.run(sphere, 300);
+  EXPECT_EQ(a.evaluated, b.evaluated);
+  if (c.name != "hc") EXPECT_NE(a.evaluated, other.evaluated);  // hc draws nothing at random
+}
+
+TEST_P(EveryOptimizer, SurvivesFailedEvaluations) {
+  const Case& c = GetParam();
+  OptimizerRun run(c.name, box(4, 3.0), c.settings);
+  int k = 0;  // every third evaluation fails (-inf), the first one too
+  const double best = run.run([&](const ParameterVector& x) {
+    return k++ % 3 == 0 ? -std::numeric_limits<double>::infinity() : sphere(x);
+  }, 600);
+  EXPECT_GT(best, -16.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Plugins, EveryOptimizer,
+    ::testing::Values(Case{"hc", "minChange = -1.0; maxChange = 1.0;", 2000, -1e-6},
+                      Case{"hcr", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
+                      Case{"tabu", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
+                      Case{"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0},
+                      Case{"ga", "minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0},
+                      Case{"cmaes", "minChange = -1.0; maxChange = 1.0;", 3000, -1e-8}),
+    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(GeneticAlgorithm, ElitismKeepsTheBest) {
+  OptimizerRun run("ga", box(6, 4.0), "popSize = 10; nElite = 1; minChange = -1.0; maxChange = 1.0;");
+  double best = -std::numeric_limits<double>::infinity();
+  for (int generation = 0; generation < 30; ++generation) {
+    const auto batch = run.optimizer->ask();
+    if (generation > 0) EXPECT_EQ(batch.size(), 9u);  // popSize - nElite new children
+    std::vector<double> f;
+    for (const auto& x : batch) f.push_back(sphere(x));
+    run.optimizer->tell(batch, f);
+    for (double v : f) best = std::max(best, v);
+    // The population's best is the best ever seen: the elite is never lost.
+    const std::string status = run.optimizer->status();
+    EXPECT_DOUBLE_EQ(std::stod(status.substr(status.find("best=") + 5)), best) << status;
+  }
+}
+
+TEST(GeneticAlgorithm, RejectsMoreElitesThanItsPopulation) {
+  EXPECT_THROW(OptimizerRun("ga", box(2, 0), "popSize = 4; nElite = 4;"), InputError);
+  EXPECT_THROW(OptimizerRun("ga", box(2, 0), "popSize = 1;"), InputError);
+}
+
+TEST(SimulatedAnnealing, RejectsANegativeTemperature) {
+  EXPECT_THROW(OptimizerRun("sa", box(2, 0), "temperature = -1.0;"), InputError);
+}
+
+TEST(SimulatedAnnealing, AcceptsAWorseMoveWithProbabilityExpDeltaOverT) {
+  // A fitness that is 0 at the start and -1 everywhere else: every move is worse by exactly 1;
+  // with T = 1 and no cooling it is accepted with probability e^-1.
+  OptimizerRun run("sa", box(1, 0.0), "temperature = 1.0; cool = 1.0; saRestart = 100000000;");
+  const auto start = run.optimizer->ask();
+  run.optimizer->tell(start, {0.0});
+  int accepted = 0;
+  const int trials = 20000;
+  ParameterVector previous = start[0];
+  double current_fitness = 0;
+  for (int t = 0; t < trials; ++t) {
+    const auto batch = run.optimizer->ask();
+    // The candidate is a neighbour of the current solution; we learn whether the last move was
+    // accepted by where the next neighbour is centred. Simpler: score relative to the current.
+    const double f = current_fitness - 1.0;
+    run.optimizer->tell(batch, {f});
+    const std::string status = run.optimizer->status();
+    const double now = std::stod(status.substr(status.find("current=") + 8));
+    if (now == f) ++accepted;
+    current_fitness = now;
+    previous = batch[0];
+  }
+  EXPECT_NEAR(static_cast<double>(accepted) / trials, std::exp(-1.0), 0.015);
+}
+
+TEST(TabuSearch, NeverRetriesASolutionLikeOneItTried) {
+  // One parameter, neighbours anywhere in [0, 4], its step 2: with a threshold of 0.05 no two
+  // tried solutions may lie within 0.1 of each other (12 of them leave plenty of room).
+  OptimizerRun run("tabu", box(1, 2.0, 0.0, 4.0), "minChange = -2.0; maxChange = 2.0; threshold = 0.05;");
+  run.run([](const ParameterVector&) { return 0.0; }, 12);  // flat: it never moves
+  for (std::size_t i = 0; i < run.evaluated.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE(std::abs(run.evaluated[i].first[0] - run.evaluated[j].first[0]), 0.1) << i << " " << j;
+}
+
+TEST(TabuSearch, TheThesisSumTestIsAvailable) {
+  OptimizerRun run("tabu", box(2, 0.0), "similarity = \"sum\"; threshold = 0.5;");
+  EXPECT_GT(run.run(sphere, 200), -2.0);
+  EXPECT_THROW(OptimizerRun("tabu", box(2, 0.0), "similarity = \"cosine\";"), InputError);
+}
+
+TEST(Cmaes, SolvesARotatedIllConditionedEllipsoid) {
+  const int n = 8;
+  Eigen::MatrixXd rotation = Eigen::MatrixXd::Random(n, n);
+  rotation = Eigen::HouseholderQR<Eigen::MatrixXd>(rotation).householderQ();
+  auto ellipsoid = [&](const ParameterVector& x) {
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v[i] = x[std::size_t(i)] - 1.0;
+    const Eigen::VectorXd r = rotation * v;
+    double f = 0;
+    for (int i = 0; i < n; ++i) f += std::pow(1e4, double(i) / (n - 1)) * r[i] * r[i];  // condition 1e4
+    return -f;
+  };
+  OptimizerRun run("cmaes", box(n, 3.0), "minChange = -1.0; maxChange = 1.0;");
+  EXPECT_GT(run.run(ellipsoid, 8000), -1e-8);
+}
+
+}  // namespace
+}  // namespace skillforge::test
