@@ -1,6 +1,7 @@
 find_package(Boost 1.74 REQUIRED)  # Boost.DLL is header-only
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBCONFIGXX REQUIRED IMPORTED_TARGET libconfig++)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)  # the C++ build: errors unwind C++ frames
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -16,21 +17,26 @@ add_library(skillforge_kernel STATIC
   src/experiment_json.cpp
   src/experiment_setup.cpp
   src/joint_controller.cpp
+  src/lua_objective.cpp
   src/nearest_name.cpp
+  src/objective.cpp
+  src/optimization_problem.cpp
   src/optimize_job.cpp
   src/plugin_library.cpp
   src/plugin_objects.cpp
   src/plugin_registry.cpp
   src/plugin_selection.cpp
+  src/progress.cpp
   src/run_job.cpp
   src/run_recorder.cpp
   src/svg_chart.cpp
+  src/thesis_config.cpp
   src/trace_writer.cpp
   src/trajectory_plot.cpp)
 target_include_directories(skillforge_kernel PUBLIC src)
 target_link_libraries(skillforge_kernel
   PUBLIC SkillForge::sdk nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE Boost::headers PkgConfig::LIBCONFIGXX tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers PkgConfig::LIBCONFIGXX PkgConfig::LUA tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 target_compile_definitions(skillforge_kernel PRIVATE
   BOOST_DLL_USE_STD_FS  # no boost_filesystem to link
   SKILLFORGE_PLUGIN_RELDIR="${SKILLFORGE_PLUGIN_RELDIR}")

@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "optimize_job.hpp"
@@ -17,25 +18,33 @@ extern "C" void onInterrupt(int) { g_stop = true; }
 void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
   struct Args {
-    std::string config, out;
+    std::string config, out, resume;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the config file")->required();
   auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
   cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
+  cmd->add_option("--resume", args->resume, "continue the interrupted run in this directory, from its log");
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
     if (seed->count()) overrides.seed = args->seed;
     kernel::OptimizeJob job(args->config, registry, overrides);
-    const std::filesystem::path dir =
-        args->out.empty() ? job.defaultRunDirectory() : std::filesystem::path(args->out);
+    if (!args->resume.empty() && !args->out.empty())
+      throw InputError("--resume DIR continues the run in DIR; do not give --out with it");
+    const std::filesystem::path dir = !args->resume.empty() ? std::filesystem::path(args->resume)
+                                      : args->out.empty()   ? job.defaultRunDirectory()
+                                                            : std::filesystem::path(args->out);
 
     // Ctrl-C ends the run after the batch in flight, with its files written.
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    const kernel::OptimizeOutcome outcome = job.run(dir, std::cout, &g_stop);
+    kernel::RunOptions options;
+    options.resume = !args->resume.empty();
+    options.progress_bar = isatty(STDOUT_FILENO) != 0;
+    options.stop = &g_stop;
+    const kernel::OptimizeOutcome outcome = job.run(dir, std::cout, options);
     std::cout << "stopped: " << outcome.stop_reason << " after " << outcome.evaluations << " evaluations\n";
     if (outcome.found_any) std::cout << "best fitness: " << outcome.best_fitness << '\n';
     std::cout << "run directory: " << outcome.run_dir.string() << '\n';

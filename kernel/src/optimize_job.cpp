@@ -7,7 +7,9 @@
 
 #include "config_file.hpp"
 #include "plugin_objects.hpp"
+#include "progress.hpp"
 #include "run_recorder.hpp"
+#include "thesis_config.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;
@@ -21,22 +23,7 @@ std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-class BenchmarkWorker final : public Worker {
- public:
-  BenchmarkWorker(const BenchmarkProblem& problem, std::uint64_t noise_seed)
-      : problem_(problem), noise_seed_(noise_seed) {}
-  Evaluation evaluate(const ParameterVector& x, std::uint64_t evaluation_id) override {
-    Evaluation e;
-    const double observed = problem_.observe(x, noise_seed_, evaluation_id);
-    e.fitness = -observed;
-    e.data = {{"f", problem_.value(x)}, {"f_observed", observed}};
-    return e;
-  }
-
- private:
-  const BenchmarkProblem& problem_;
-  std::uint64_t noise_seed_;
-};
+constexpr std::uint64_t kDefaultEvaluations = 1000;  // when a config gives no budget at all
 
 nlohmann::ordered_json settingsJson(const Value& v) {
   switch (v.type()) {
@@ -63,48 +50,82 @@ nlohmann::ordered_json pluginJson(const SelectedPlugin& selected) {
   return {{"name", info.name}, {"version", info.version}, {"settings", settingsJson(selected.settings)}};
 }
 
+double simulatedSeconds(const Evaluation& e) {
+  double total = 0;
+  bool per_experiment = false;
+  for (const auto& [name, value] : e.data)
+    if (name.rfind("exp", 0) == 0 && name.size() > 18 && name.compare(name.size() - 17, 17, "simulation_time_s") == 0)
+      total += value, per_experiment = true;
+  if (per_experiment) return total;
+  for (const auto& [name, value] : e.data)
+    if (name == "simulation_time_s") return value;
+  return 0;
+}
+
 }  // namespace
 
 SettingsSchema OptimizeJob::schema() {
-  return {
+  SettingsSchema schema = {
       {"name", Value("optimization"), "names the run (its folder under `output`)"},
       {"seed", Value(1), "the run's seed: the same seed repeats the run exactly", 0},
       {"output", Value("runs"), "folder for run directories (relative to the working directory)"},
       listSetting("plugins", Value::Type::String, {},
                   "plugin files to load besides the search path (relative to this config)"),
-      requiredSetting("problem", Value::group(), "what to optimize: a benchmark function group"),
-      requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings }"),
-      {"executor", Value::group(), "how batches are evaluated: { name = \"serial\"; ... }"},
+      {"problem", Value::group(), "a benchmark function to optimize instead of a behaviour"},
+      requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings } or \"name\""),
+      {"executor", Value::group(), "how batches are evaluated: { name = \"serial\" | \"threads\"; ... }"},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
+      {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
+      {"objective", Value(""), "a built-in objective instead: sideKick, forwardKick, distanceKick"},
+      {"objectiveTarget", Value(0.0), "distanceKick: the distance to kick to, m"},
   };
+  for (SettingSpec& spec : ExperimentSetup::schema()) {
+    spec.required = false;  // a benchmark problem needs no behaviour
+    schema.push_back(std::move(spec));
+  }
+  return schema;
 }
 
 OptimizeJob::~OptimizeJob() = default;
 
-OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry,
-                         const OptimizeOverrides& overrides)
+OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, const OptimizeOverrides& overrides)
     : config_file_(config_file) {
   const Settings given = readConfigFile(config_file);
-  const Settings config = applySchema(given, schema(), "an optimize config");
+  // Plugin files first: the thesis keys are read against the plugins' schemas.
+  if (const Value* plugins = given.find("plugins"); plugins && plugins->is(Value::Type::List))
+    for (const Value& file : plugins->items()) registry.addFile(file);
+  const Settings config = applySchema(readThesisKeys(given, registry, schema()), schema(), "an optimize config");
 
   name_ = config.text("name");
   seed_ = overrides.seed ? *overrides.seed : static_cast<std::uint64_t>(config.integer("seed"));
   output_ = config.text("output");
-  for (const Value& file : config.at("plugins").items()) registry.addFile(file);
 
   const SettingsSchema budget_schema = {
-      {"evaluations", Value(1000), "stop after this many evaluations (0 = no limit)", 0},
-      {"iterations", Value(0), "stop after this many ask/tell rounds (0 = no limit)", 0},
+      {"evaluations", Value(0), "stop after this many evaluations (0 = no limit; 1000 when no budget is given)", 0},
+      {"iterations", Value(0), "stop after this many iterations, ask/tell rounds (0 = no limit)", 0},
   };
   const Settings budget = applySchema(config.at("budget"), budget_schema, "the budget");
   max_evaluations_ = static_cast<std::uint64_t>(budget.integer("evaluations"));
   max_iterations_ = static_cast<std::uint64_t>(budget.integer("iterations"));
+  if (config.at("budget").members().empty()) max_evaluations_ = kDefaultEvaluations;
   if (max_evaluations_ == 0 && max_iterations_ == 0)
     throw InputError(config.at("budget").where.describe() +
-                     ": the budget has no limit; set budget.evaluations or budget.iterations");
+                     ": the budget has no limit; set budget.evaluations or budget.iterations (thesis: nMax)");
 
-  problem_ = std::make_unique<BenchmarkProblem>(
-      applySchema(config.at("problem"), BenchmarkProblem::schema(), "the benchmark problem"));
+  const bool benchmark = !config.at("problem").members().empty();
+  const bool behaviour = !config.at("behaviour").members().empty();
+  if (benchmark == behaviour)
+    throw InputError(config.where.describe() + ": " +
+                     (benchmark ? "give 'problem' (a benchmark function) or 'behaviour', not both"
+                                : "nothing to optimize: give 'behaviour' (or the thesis's 'behavior') or a benchmark 'problem'"));
+  if (benchmark) {
+    problem_ = std::make_unique<BenchmarkOptimization>(
+        applySchema(config.at("problem"), BenchmarkProblem::schema(), "the benchmark problem"), deriveSeed(seed_, 1));
+  } else {
+    auto setup = std::make_unique<ExperimentSetup>(config, registry);
+    problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config), deriveSeed(seed_, 1));
+  }
+  repetitions_ = problem_->repetitions();
 
   algorithm_ = selectPlugin(registry, PluginKind::Optimizer, config.at("algorithm"));
   Value executor_group = config.at("executor");
@@ -123,10 +144,44 @@ fs::path OptimizeJob::defaultRunDirectory() const {
   return fs::path(output_) / name_ / ("seed" + std::to_string(seed_) + "-" + stamp);
 }
 
-OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, const std::atomic<bool>* stop) {
-  RunRecorder recorder(run_dir, problem_->space());
+// Each candidate is numExp work items, evaluation e's item r having id e * numExp + r: the
+// executor spreads them over its workers, whatever the algorithm's batch.
+std::vector<Evaluation> OptimizeJob::evaluateBatch(const std::vector<ParameterVector>& batch, std::uint64_t first_id) {
+  const std::size_t reps = static_cast<std::size_t>(repetitions_);
+  std::vector<ParameterVector> items;
+  items.reserve(batch.size() * reps);
+  for (const auto& x : batch)
+    for (std::size_t r = 0; r < reps; ++r) items.push_back(x);
+  const std::vector<Evaluation> results = executor_instance_->evaluate(items, first_id * reps);
+  std::vector<Evaluation> out;
+  for (std::size_t k = 0; k < batch.size(); ++k)
+    out.push_back(combineRepetitions({results.begin() + std::ptrdiff_t(k * reps),
+                                      results.begin() + std::ptrdiff_t((k + 1) * reps)}));
+  return out;
+}
+
+// numExp repetitions of an experiment without any noise would all be the same: try the starting
+// point's, and if they are, run one per candidate and say so. Deterministic, so a resumed run
+// decides the same.
+void OptimizeJob::checkRepetitions(std::ostream& log) {
+  auto* behaviour = dynamic_cast<BehaviourOptimization*>(problem_.get());
+  if (!behaviour || repetitions_ < 2) return;
+  const ParameterVector start = initialPoint(problem_->space());
+  const std::vector<Evaluation> probe = executor_instance_->evaluate({start, start}, 0);
+  if (probe[0].failure == probe[1].failure && probe[0].fitness == probe[1].fitness && probe[0].data == probe[1].data) {
+    behaviour->runOnce();
+    repetitions_ = 1;
+    repetitions_note_ = "numExp = " + std::to_string(repetitions_) +
+                        ", but the simulator has no noise (beam, sensors): every repetition would be the same, "
+                        "so each candidate runs one experiment";
+    log << "note: " << repetitions_note_ << '\n';
+  }
+}
+
+OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, const RunOptions& options) {
+  RunRecorder recorder = options.resume ? RunRecorder::resume(run_dir, problem_->space())
+                                        : RunRecorder(run_dir, problem_->space());
   const auto started = std::chrono::steady_clock::now();
-  const std::uint64_t noise_seed = deriveSeed(seed_, 1);
 
   nlohmann::ordered_json summary = {
       {"skillforge_sdk", SKILLFORGE_SDK_VERSION_STRING},
@@ -135,34 +190,47 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
       {"seed", seed_},
       {"algorithm", pluginJson(algorithm_)},
       {"executor", pluginJson(executor_)},
-      {"problem", {{"function", problem_->function()},
-                   {"dimension", problem_->space().size()},
-                   {"noise_sigma", problem_->noiseSigma()}}},
+      {"problem", problem_->describe()},
       {"budget", {{"evaluations", max_evaluations_}, {"iterations", max_iterations_}}},
   };
   std::string stop_reason;
   std::uint64_t iteration = 0;
-  const std::uint64_t report_every = std::max<std::uint64_t>(1, max_evaluations_ / 20);
-  std::uint64_t next_report = report_every;
+  double simulated_s = 0;
+  Progress progress(log, options.progress_bar, max_iterations_ ? max_iterations_ : max_evaluations_,
+                    max_iterations_ ? "iteration" : "evaluation");
 
   auto finish = [&](const std::string& reason) {
+    progress.finish();
+    summary["problem"] = problem_->describe();
+    if (!repetitions_note_.empty()) summary["note"] = repetitions_note_;
     summary["stop_reason"] = reason;
     summary["iterations"] = iteration;
+    summary["simulated_time_s"] = simulated_s;
     summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (recorder.best().any) {
+      summary["best_behaviour"] = problem_->summarizeBest(recorder.best().result);
+      problem_->saveBest(recorder.best().parameters, run_dir);
+    }
     recorder.finish(summary, name_ + " (" + algorithm_.plugin->info().name + ", seed " + std::to_string(seed_) + ")");
   };
 
   try {
-    executor_instance_->open([&](std::size_t) -> std::unique_ptr<Worker> {
-      return std::make_unique<BenchmarkWorker>(*problem_, noise_seed);
-    });
+    executor_instance_->open([&](std::size_t index) { return problem_->makeWorker(index); });
     if (!executor_instance_->isController()) return {run_dir, 0, false, 0, "served evaluations"};
+    checkRepetitions(log);
+
+    // Replaying the journal: the optimizer asks what it asked before (same seed, same tells), and
+    // is told what was measured then; the first iteration the log does not hold completely is
+    // evaluated again.
+    std::size_t replayed = 0;
+    const std::vector<JournalEntry>& journal = recorder.journal();
+    bool replaying = options.resume;
 
     while (true) {
       if (max_evaluations_ && recorder.evaluations() >= max_evaluations_) { stop_reason = "evaluation budget spent"; break; }
       if (max_iterations_ && iteration >= max_iterations_) { stop_reason = "iteration budget spent"; break; }
       if (optimizer_->done()) { stop_reason = "the optimizer is done"; break; }
-      if (stop && stop->load()) { stop_reason = "interrupted"; break; }
+      if (options.stop && options.stop->load()) { stop_reason = "interrupted"; break; }
 
       std::vector<ParameterVector> batch = optimizer_->ask();
       bool truncated = false;
@@ -171,26 +239,37 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
         truncated = true;  // the budget is counted exactly; the partial batch is not told
       }
       const std::uint64_t first_id = recorder.evaluations();
-      const std::vector<Evaluation> results = executor_instance_->evaluate(batch, first_id);
+      std::vector<Evaluation> results;
+      if (replaying && journal.size() - replayed >= batch.size()) {
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+          const JournalEntry& e = journal[replayed + i];
+          if (e.parameters != batch[i] || e.iteration != iteration || e.evaluation != first_id + i)
+            throw InputError((run_dir / "log.csv").string() + ": evaluation " + std::to_string(e.evaluation) +
+                             " is not what this config and seed ask now; resume with the config and seed the run "
+                             "was started with");
+          results.push_back(e.result);
+        }
+        replayed += batch.size();
+      } else {
+        if (replaying) {
+          recorder.continueAfter(replayed);
+          replaying = false;
+          log << "resumed after " << replayed << " evaluations (" << iteration << " iterations)\n";
+        }
+        results = evaluateBatch(batch, first_id);
+      }
       std::vector<double> fitness;
       for (std::size_t i = 0; i < batch.size(); ++i) {
-        recorder.record(first_id + i, iteration, batch[i], results[i]);
-        fitness.push_back(results[i].failure.empty() ? results[i].fitness
-                                                     : -std::numeric_limits<double>::infinity());
+        recorder.record(first_id + i, iteration, batch[i], results[i], !replaying);
+        simulated_s += simulatedSeconds(results[i]);
+        fitness.push_back(results[i].failure.empty() ? results[i].fitness : -std::numeric_limits<double>::infinity());
       }
       if (!truncated) optimizer_->tell(batch, fitness);
       ++iteration;
-
-      if (recorder.evaluations() >= next_report || truncated) {
-        next_report = recorder.evaluations() + report_every;
-        log << "iteration " << iteration << "  evaluations " << recorder.evaluations();
-        if (max_evaluations_) log << '/' << max_evaluations_;
-        if (recorder.best().any) log << "  best fitness " << recorder.best().fitness;
-        const std::string status = optimizer_->status();
-        if (!status.empty()) log << "  " << status;
-        log << '\n';
-      }
+      progress.update(max_iterations_ ? iteration : recorder.evaluations(), recorder.evaluations(),
+                      recorder.best().any, recorder.best().fitness, optimizer_->status());
     }
+    if (replaying) recorder.continueAfter(replayed);
     executor_instance_->close();
   } catch (const std::exception& e) {
     finish(std::string("failed: ") + e.what());

@@ -12,7 +12,7 @@
 #include <ostream>
 #include <string>
 
-#include "benchmark_problem.hpp"
+#include "optimization_problem.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
 #include "skillforge/executor.hpp"
@@ -22,6 +22,12 @@ namespace skillforge::kernel {
 
 struct OptimizeOverrides {
   std::optional<std::uint64_t> seed;  // --seed
+};
+
+struct RunOptions {
+  bool resume = false;        // continue the run in run_dir from its log
+  bool progress_bar = false;  // redraw one progress line (a terminal)
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct OptimizeOutcome {
@@ -50,19 +56,23 @@ class OptimizeJob {
   // Runs to the budget (or until the optimizer is done, or `stop` is set) and leaves its files
   // in run_dir. On an error the files so far are kept and the summary says why it stopped;
   // the error is then rethrown.
-  OptimizeOutcome run(const std::filesystem::path& run_dir, std::ostream& log,
-                      const std::atomic<bool>* stop = nullptr);
+  OptimizeOutcome run(const std::filesystem::path& run_dir, std::ostream& log, const RunOptions& options = {});
 
  private:
+  std::vector<Evaluation> evaluateBatch(const std::vector<ParameterVector>& batch, std::uint64_t first_id);
+  void checkRepetitions(std::ostream& log);
+
   std::filesystem::path config_file_;
   std::string name_;
   std::uint64_t seed_ = 0;
   std::string output_;
   std::uint64_t max_evaluations_ = 0, max_iterations_ = 0;
-  std::unique_ptr<BenchmarkProblem> problem_;
+  std::unique_ptr<OptimizationProblem> problem_;
   SelectedPlugin algorithm_, executor_;
   std::unique_ptr<Optimizer> optimizer_;
   std::unique_ptr<Executor> executor_instance_;
+  int repetitions_ = 1;  // work items per candidate (numExp)
+  std::string repetitions_note_;
 };
 
 }  // namespace skillforge::kernel

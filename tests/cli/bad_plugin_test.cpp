@@ -102,7 +102,7 @@ TEST_F(BadPlugin, AnExceptionAtRunTimeNamesThePluginAndKeepsTheResults) {
   const auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
   EXPECT_EQ(summary.at("evaluations"), 3);
   EXPECT_NE(summary.at("stop_reason").get<std::string>().find("failed: optimizer 'misbehaving'"), std::string::npos);
-  const std::string csv = readFile(run / "evaluations.csv");
+  const std::string csv = readFile(run / "log.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3 evaluations
 }
 

@@ -33,7 +33,7 @@ TEST_F(OptimizeCommand, WritesARunDirectoryWithTheSummary) {
   EXPECT_EQ(best.at("parameters").size(), 4u);
   EXPECT_EQ(best.at("parameters").begin().key(), "x0");
   // Random search over 200 points does better than a start in a corner of the box.
-  const std::string csv = readFile(dir / "run" / "evaluations.csv");
+  const std::string csv = readFile(dir / "run" / "log.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 201);
   const double start_f = std::stod(csv.substr(csv.find('\n') + 1).substr(4));  // "0,0,<fitness>"
   EXPECT_GT(best.at("fitness").get<double>(), start_f);
@@ -43,7 +43,7 @@ TEST_F(OptimizeCommand, WritesARunDirectoryWithTheSummary) {
 TEST_F(OptimizeCommand, TheSameSeedRepeatsExactly) {
   ASSERT_EQ(optimize("a").exit_code, 0);
   ASSERT_EQ(optimize("b").exit_code, 0);
-  EXPECT_EQ(readFile(dir / "a" / "evaluations.csv"), readFile(dir / "b" / "evaluations.csv"));
+  EXPECT_EQ(readFile(dir / "a" / "log.csv"), readFile(dir / "b" / "log.csv"));
   const auto a = nlohmann::json::parse(readFile(dir / "a" / "summary.json"));
   const auto b = nlohmann::json::parse(readFile(dir / "b" / "summary.json"));
   EXPECT_EQ(a.at("best"), b.at("best"));
@@ -54,15 +54,15 @@ TEST_F(OptimizeCommand, SeedOverrideChangesTheRun) {
   ASSERT_EQ(optimize("c", "--seed 6").exit_code, 0);
   const auto c = nlohmann::json::parse(readFile(dir / "c" / "summary.json"));
   EXPECT_EQ(c.at("seed"), 6);
-  EXPECT_NE(readFile(dir / "a" / "evaluations.csv"), readFile(dir / "c" / "evaluations.csv"));
+  EXPECT_NE(readFile(dir / "a" / "log.csv"), readFile(dir / "c" / "log.csv"));
 }
 
 TEST_F(OptimizeCommand, NeverOverwritesAnEarlierRun) {
   ASSERT_EQ(optimize("run").exit_code, 0);
-  const std::string before = readFile(dir / "run" / "evaluations.csv");
+  const std::string before = readFile(dir / "run" / "log.csv");
   const auto r = optimize("run");
   expectOneLineError(r, 2, {"the run directory exists and is not empty"});
-  EXPECT_EQ(readFile(dir / "run" / "evaluations.csv"), before);
+  EXPECT_EQ(readFile(dir / "run" / "log.csv"), before);
 }
 
 TEST_F(OptimizeCommand, DefaultRunDirectoryIsUnderOutput) {

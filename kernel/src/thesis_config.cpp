@@ -1,0 +1,116 @@
+#include "thesis_config.hpp"
+
+#include <algorithm>
+
+#include "behaviour_file.hpp"
+#include "config_file.hpp"
+
+namespace skillforge::kernel {
+namespace {
+
+// Removes `key` from the group and returns it (or nothing).
+std::optional<Value> take(Settings& group, const std::string& key) {
+  auto& members = group.members();
+  const auto it = std::find_if(members.begin(), members.end(), [&](const auto& m) { return m.first == key; });
+  if (it == members.end()) return std::nullopt;
+  Value value = std::move(it->second);
+  members.erase(it);
+  return value;
+}
+
+// The group `name` of the config, made if absent (a string `algorithm` becomes { name = ... }).
+Value& groupOf(Settings& config, const std::string& name) {
+  for (auto& [key, value] : config.members())
+    if (key == name) {
+      if (!value.is(Value::Type::Group)) {
+        Value group = Value::group();
+        group.where = value.where;
+        group.path = name;
+        Value inner = value;
+        inner.path = name + ".name";
+        group.set("name", inner);
+        value = group;
+      }
+      return value;
+    }
+  Value group = Value::group();
+  group.where = config.where;
+  group.path = name;
+  config.set(name, group);
+  return groupOf(config, name);
+}
+
+void moveInto(Settings& config, const std::string& key, const std::string& group, const std::string& as) {
+  std::optional<Value> value = take(config, key);
+  if (!value) return;
+  Value& target = groupOf(config, group);
+  if (const Value* existing = target.find(as))
+    throw InputError(value->where.describe() + ": '" + key + "' is also given as '" + group + "." + as + "' at " +
+                     existing->where.describe() + "; give it once");
+  value->path = group + "." + as;
+  target.set(as, std::move(*value));
+}
+
+bool inSchema(const SettingsSchema& schema, const std::string& key) {
+  return std::any_of(schema.begin(), schema.end(), [&](const SettingSpec& s) { return s.key == key; });
+}
+
+}  // namespace
+
+Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const SettingsSchema& known) {
+  Settings config = given;
+  if (const Value* behavior = config.find("behavior"); behavior && behavior->is(Value::Type::String))
+    moveInto(config, "behavior", "behaviour", "file");
+  if (std::optional<Value> type = take(config, "type")) {
+    std::string model = type->asString();
+    if (model.size() > 8 && model.compare(model.size() - 8, 8, "Behavior") == 0) model.resize(model.size() - 8);
+    std::transform(model.begin(), model.end(), model.begin(), [](unsigned char c) { return std::tolower(c); });
+    Value named(model);
+    named.where = type->where;
+    named.path = "behaviour.model";
+    Value& behaviour = groupOf(config, "behaviour");
+    if (!behaviour.find("model")) behaviour.set("model", named);
+  }
+  for (const char* key : {"numExp", "waitBefore", "waitAfter", "useGyroStabilization", "beamBall", "beamAgent"})
+    moveInto(config, key, "experiment", key);
+  moveInto(config, "nMax", "budget", "iterations");
+  if (std::optional<Value> threads = take(config, "numThread")) {
+    if (config.find("executor"))
+      throw InputError(threads->where.describe() + ": give 'numThread' or 'executor', not both");
+    Value& executor = groupOf(config, "executor");
+    executor.set("name", Value(threads->asInt() > 1 ? "threads" : "serial"));
+    if (threads->asInt() > 1) {
+      threads->path = "executor.threads";
+      executor.set("threads", *threads);
+    }
+  }
+  take(config, "serverRestartTime");
+  if (config.find("algorithm")) groupOf(config, "algorithm");  // a string name becomes a group
+
+  // The rest: a key the algorithm or the skill model takes goes to it.
+  SettingsSchema algorithm_schema, skill_schema;
+  if (const Value* algorithm = config.find("algorithm"))
+    if (const Value* name = algorithm->find("name"); name && name->is(Value::Type::String))
+      algorithm_schema = *registry.get(PluginKind::Optimizer, *name).info().schema;
+  if (const Value* behaviour = config.find("behaviour")) {
+    const Value* model = behaviour->find("model");
+    const Value* file = behaviour->find("file");
+    if (model && model->is(Value::Type::String)) {
+      skill_schema = *registry.get(PluginKind::SkillModel, *model).info().schema;
+    } else if (file && file->is(Value::Type::String)) {
+      Value name(skillPluginForBehaviour(resolveConfigPath(*file)));
+      name.where = file->where;
+      skill_schema = *registry.get(PluginKind::SkillModel, name).info().schema;
+    }
+  }
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : config.members()) keys.push_back(key);
+  for (const std::string& key : keys) {
+    if (inSchema(known, key)) continue;
+    if (inSchema(algorithm_schema, key)) moveInto(config, key, "algorithm", key);
+    else if (inSchema(skill_schema, key)) moveInto(config, key, "behaviour", key);
+  }
+  return config;
+}
+
+}  // namespace skillforge::kernel
