@@ -34,6 +34,7 @@ add_executable(skillforge_tests
   cli/optimize_command_test.cpp
   cli/plugins_command_test.cpp
   cli/run_command_test.cpp
+  cli/optimize_behaviour_test.cpp
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
@@ -52,7 +53,7 @@ target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FIL
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
-                 skillforge_optimizer_tabu skillforge_optimizer_cmaes
+                 skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
                  ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

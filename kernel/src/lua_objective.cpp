@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <lua.hpp>
 
 #include "skillforge/error.hpp"
@@ -47,11 +48,21 @@ void setXyz(lua_State* L, const char* key, const Vec3& v) {
   lua_setfield(L, -2, key);
 }
 
-// The message on top of the stack, popped.
-std::string popMessage(lua_State* L) {
+// Lua shortens a chunk's name to 60 characters in its messages; the script is loaded under this
+// short name, which messages then get back as the full path.
+constexpr const char* kChunk = "=objective-script";
+constexpr const char* kChunkInMessages = "objective-script";
+
+// The message on top of the stack, popped, with the script's full path in it.
+std::string popMessage(lua_State* L, const std::string& file) {
   const char* text = lua_tostring(L, -1);
   std::string message = text ? text : "(an error that is not a string)";
   lua_pop(L, 1);
+  const std::string token = kChunkInMessages;
+  for (std::size_t at = message.find(token); at != std::string::npos; at = message.find(token, at + file.size()))
+    message.replace(at, token.size(), file);
+  for (auto& c : message)
+    if (c == '\n' || c == '\t') c = ' ';
   return message;
 }
 
@@ -78,14 +89,16 @@ LuaObjective::LuaObjective(const std::filesystem::path& script) : file_(script.s
   lua_sethook(lua_, instructionHook, LUA_MASKCOUNT, kHookEvery);
   *static_cast<int*>(lua_getextraspace(lua_)) = 0;
 
-  if (luaL_loadfile(lua_, file_.c_str()) != LUA_OK) {
-    const std::string message = popMessage(lua_);
+  std::ifstream in(script, std::ios::binary);
+  const std::string code((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (luaL_loadbuffer(lua_, code.data(), code.size(), kChunk) != LUA_OK) {
+    const std::string message = popMessage(lua_, file_);
     lua_close(lua_);
     lua_ = nullptr;
     throw InputError(message);  // "file.lua:3: unexpected symbol near 'end'"
   }
   if (lua_pcall(lua_, 0, 0, 0) != LUA_OK) {
-    const std::string message = popMessage(lua_);
+    const std::string message = popMessage(lua_, file_);
     lua_close(lua_);
     lua_ = nullptr;
     throw InputError(message);
@@ -126,10 +139,8 @@ double LuaObjective::score(const ExperimentData& d) {
   setNumber(lua_, "simulation_time_s", d.simulation_time_s);
   const int status = lua_pcall(lua_, 1, 1, -3);
   if (status != LUA_OK) {
-    std::string message = popMessage(lua_);
+    const std::string message = popMessage(lua_, file_);
     lua_pop(lua_, 1);  // the traceback function
-    for (auto& c : message)
-      if (c == '\n' || c == '\t') c = ' ';
     throw InputError(message);
   }
   const bool is_number = lua_type(lua_, -1) == LUA_TNUMBER;

@@ -62,7 +62,12 @@ class BehaviourWorker final : public Worker {
       e.failure = data.failure;
       return e;
     }
-    e.fitness = objective_->score(data);
+    try {
+      e.fitness = objective_->score(data);
+    } catch (const InputError& error) {  // logged with the experiment, then the run stops
+      e.failure = error.what();
+      e.stop_run = true;
+    }
     return e;
   }
 
@@ -81,6 +86,7 @@ Evaluation combineRepetitions(const std::vector<Evaluation>& reps) {
   double sum = 0, sum_sq = 0;
   for (const Evaluation& e : reps) {
     if (!e.failure.empty() && out.failure.empty()) out.failure = e.failure;
+    out.stop_run = out.stop_run || e.stop_run;
     sum += e.fitness;
     sum_sq += e.fitness * e.fitness;
   }

@@ -168,6 +168,7 @@ void OptimizeJob::checkRepetitions(std::ostream& log) {
   if (!behaviour || repetitions_ < 2) return;
   const ParameterVector start = initialPoint(problem_->space());
   const std::vector<Evaluation> probe = executor_instance_->evaluate({start, start}, 0);
+  if (probe[0].stop_run || probe[1].stop_run) return;  // evaluation 0 will log the error and stop
   if (probe[0].failure == probe[1].failure && probe[0].fitness == probe[1].fitness && probe[0].data == probe[1].data) {
     behaviour->runOnce();
     repetitions_ = 1;
@@ -264,6 +265,8 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
         simulated_s += simulatedSeconds(results[i]);
         fitness.push_back(results[i].failure.empty() ? results[i].fitness : -std::numeric_limits<double>::infinity());
       }
+      for (const Evaluation& e : results)
+        if (e.stop_run) throw InputError(e.failure);  // logged above; the run stops with its files
       if (!truncated) optimizer_->tell(batch, fitness);
       ++iteration;
       progress.update(max_iterations_ ? iteration : recorder.evaluations(), recorder.evaluations(),

@@ -19,6 +19,7 @@ namespace skillforge {
 struct Evaluation {
   double fitness = 0;
   std::string failure;  // empty: the experiment ran; otherwise why it failed (fitness ignored)
+  bool stop_run = false;  // the failure is bad input (an objective script's error): log it, stop
   std::vector<std::pair<std::string, double>> data;  // what the experiment measured, for logs
 };
 

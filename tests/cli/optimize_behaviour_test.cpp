@@ -1,0 +1,177 @@
+// `skillforge optimize` on a behaviour in the simulator: Lua objectives and their errors, a seed
+// that repeats a run whatever the thread count, and a killed run resumed to the same end.
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_expect.hpp"
+#include "run_command.hpp"
+
+namespace skillforge::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sideKickConfig(const std::string& extra, const std::string& objective = "objective = \"sideKick\";") {
+  const std::string src = kSourceDir;
+  return "name = \"side\";\nseed = 4;\n"
+         "behavior = \"" + src + "/behaviors/side_kick_left.xml\";\n"
+         "slots = [\"legOut\", \"strike\"];\n" + objective + "\n"
+         "algorithm = \"hcr\";\nnumExp = 2;\nuseGyroStabilization = true;\nwaitAfter = 3.0;\n"
+         "beamBall = [0.03, 0.16];\n"
+         "simulator = { name = \"simbody\"; beamNoise = 0.003; jointNoise = 0.1; };\n"
+         "experiment = { prepare = \"" + src + "/behaviors/stand.xml\"; };\n" + extra;
+}
+
+fs::path writeLua(const fs::path& dir, const std::string& text) {
+  const fs::path file = dir / "objective.lua";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(OptimizeBehaviour, AShortSideKickRunImprovesAndLeavesItsFiles) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 12;\n"));
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* file : {"log.csv", "summary.json", "best.xml", "fitness.svg"})
+    EXPECT_TRUE(fs::exists(dir / "run" / file)) << file;
+  const auto summary = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["evaluations"], 12);
+  EXPECT_GE(summary["best"]["fitness"].get<double>(), summary["initial_fitness"].get<double>());
+  EXPECT_GT(summary["best_behaviour"]["ball_displacement_m"]["y"].get<double>(), 0.5);
+  EXPECT_GT(summary["simulated_time_s"].get<double>(), 12 * 2 * 1.5);  // 24 experiments of seconds each
+  // The best behaviour loads back as a behaviour.
+  const auto again = writeConfig(dir, "again.cfg",
+      "behaviour = { file = \"" + (dir / "run" / "best.xml").string() + "\"; };\nexperiment = { waitAfter = 0.5; };\n");
+  EXPECT_EQ(runSkillforge("run '" + again + "'").exit_code, 0);
+}
+
+TEST(OptimizeBehaviour, TheSameSeedGivesTheSameLogWhateverTheThreadCount) {
+  const auto dir = testDir();
+  const auto one = writeConfig(dir, "one.cfg", sideKickConfig("nMax = 6;\nnumThread = 1;\n"));
+  const auto two = writeConfig(dir, "two.cfg", sideKickConfig("nMax = 6;\nnumThread = 2;\n"));
+  ASSERT_EQ(runSkillforge("optimize '" + one + "' --out '" + (dir / "a").string() + "'").exit_code, 0);
+  ASSERT_EQ(runSkillforge("optimize '" + two + "' --out '" + (dir / "b").string() + "'").exit_code, 0);
+  ASSERT_EQ(runSkillforge("optimize '" + two + "' --out '" + (dir / "c").string() + "'").exit_code, 0);
+  const std::string a = readFile(dir / "a" / "log.csv");
+  EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 6);
+  EXPECT_EQ(a, readFile(dir / "b" / "log.csv"));
+  EXPECT_EQ(a, readFile(dir / "c" / "log.csv"));
+}
+
+TEST(OptimizeBehaviour, AKilledRunResumesToTheSameEnd) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 40;\n"));
+  ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + (dir / "whole").string() + "'").exit_code, 0);
+
+  // The same run, killed (SIGKILL: no chance to tidy up) once it has logged some evaluations.
+  const fs::path killed = dir / "killed";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(kSkillforgeExe, kSkillforgeExe, "optimize", config.c_str(), "--out", killed.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string log = readFile(killed / "log.csv");
+    if (std::count(log.begin(), log.end(), '\n') > 10) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string partial = readFile(killed / "log.csv");
+  ASSERT_LT(std::count(partial.begin(), partial.end(), '\n'), 41) << "killed too late to test anything";
+
+  const auto resumed = runSkillforge("optimize '" + config + "' --resume '" + killed.string() + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resumed after"), std::string::npos) << resumed.out;
+  EXPECT_EQ(readFile(killed / "log.csv"), readFile(dir / "whole" / "log.csv"));
+  const auto a = nlohmann::json::parse(readFile(killed / "summary.json"));
+  const auto b = nlohmann::json::parse(readFile(dir / "whole" / "summary.json"));
+  EXPECT_EQ(a["best"], b["best"]);
+}
+
+TEST(OptimizeBehaviour, ResumingWithAnotherSeedIsRefused) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 3;\n"));
+  ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'").exit_code, 0);
+  const auto r = runSkillforge("optimize '" + config + "' --seed 99 --resume '" + (dir / "run").string() + "'");
+  expectOneLineError(r, 2, {"log.csv: evaluation 1 is not what this config and seed ask now"});  // 0 is the start
+}
+
+TEST(OptimizeBehaviour, ALuaObjectiveScoresTheExperiment) {
+  const auto dir = testDir();
+  writeLua(dir, "function objective(exp)\n  return exp.ball_displacement_m.y - math.abs(exp.ball_displacement_m.x)\nend\n");
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 3;\n", "objectiveScript = \"objective.lua\";"));
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
+  const auto& best = summary["best"]["data"];
+  EXPECT_NEAR(summary["best"]["fitness"].get<double>(),
+              best["ball_displacement_y_m"].get<double>() - std::abs(best["ball_displacement_x_m"].get<double>()), 0.5);
+}
+
+struct LuaCase {
+  std::string name, script, message;
+  int exit_code;
+};
+
+class LuaErrors : public ::testing::TestWithParam<LuaCase> {};
+
+TEST_P(LuaErrors, AreOneLineWithTheFileAndLineAndKeepTheLog) {
+  const auto dir = testDir();
+  const fs::path lua = writeLua(dir, GetParam().script);
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 3;\n", "objectiveScript = \"objective.lua\";"));
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  std::string expected = GetParam().message;
+  const auto at = expected.find("FILE");
+  if (at != std::string::npos) expected.replace(at, 4, lua.string());
+  expectOneLineError(r, GetParam().exit_code, {expected});
+  if (fs::exists(dir / "run")) {  // errors found while evaluating: the failing evaluation is logged
+    EXPECT_NE(readFile(dir / "run" / "log.csv").find("objective"), std::string::npos);
+    EXPECT_NE(readFile(dir / "run" / "summary.json").find("\"stop_reason\": \"failed:"), std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Objective, LuaErrors,
+    ::testing::Values(
+        LuaCase{"SyntaxError", "function objective(exp)\n  return 1 +\nend\n", "FILE:3: unexpected symbol near 'end'", 2},
+        LuaCase{"NoObjectiveFunction", "function score(exp) return 1 end\n", "FILE: defines no function objective(exp)", 2},
+        LuaCase{"RuntimeError", "function objective(exp)\n  return exp.no_such_field.x\nend\n",
+                "FILE:2: attempt to index a nil value (field 'no_such_field')", 2},
+        LuaCase{"ReturnsAString", "function objective(exp) return 'far' end\n", "FILE: objective() returned string, not a number", 2},
+        LuaCase{"ReturnsNaN", "function objective(exp) return 0/0 end\n", "FILE: objective() returned", 2},
+        LuaCase{"EndlessLoop", "function objective(exp)\n  while true do end\nend\n", "more than 10 million instructions", 2}),
+    [](const ::testing::TestParamInfo<LuaCase>& info) { return info.param.name; });
+
+TEST(OptimizeBehaviour, AMissingObjectiveScriptIsNamed) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 3;\n", "objectiveScript = \"nowhere.lua\";"));
+  expectOneLineError(runSkillforge("check '" + config + "'"), 2, {(dir / "nowhere.lua").string() + ": cannot open the objective script"});
+}
+
+TEST(OptimizeBehaviour, AnUnknownAlgorithmListsTheNames) {
+  const auto dir = testDir();
+  auto text = sideKickConfig("nMax = 3;\n");
+  text.replace(text.find("\"hcr\""), 5, "\"hillclimb\"");
+  const auto config = writeConfig(dir, "side.cfg", text);
+  expectOneLineError(runSkillforge("check '" + config + "'"), 2, {"unknown optimizer 'hillclimb'", "cmaes, ga, hc, hcr"});
+}
+
+TEST(OptimizeBehaviour, BadAlgorithmParametersNameTheLine) {
+  const auto dir = testDir();
+  auto text = sideKickConfig("nMax = 3;\npopSize = 4;\nnElite = 5;\n");
+  text.replace(text.find("\"hcr\""), 5, "\"ga\"");
+  const auto config = writeConfig(dir, "side.cfg", text);
+  expectOneLineError(runSkillforge("check '" + config + "'"), 2, {"side.cfg:", "'nElite' = 5 must be smaller than 'popSize' = 4"});
+}
+
+}  // namespace
+}  // namespace skillforge::test
