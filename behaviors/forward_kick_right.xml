@@ -3,7 +3,8 @@
      optimized. The weight moves onto the left leg (straighter, for foot clearance), the right
      leg lifts, draws back with the knee bent and swings through the ball (+x) snapping the knee
      straight, then returns. Hand-made starting point for the optimizer, written for SimSpark's
-     NAO and tried by hand on the Simbody NAO (fast mode): the ball goes about 4.5 m. -->
+     NAO and tried by hand on the Simbody NAO (fast mode): the ball goes about 4 m, and with beam and sensor noise it still does not
+     fall (3.4 m on average). -->
 <behavior name="ForwardKickRight" type="SlotBehavior">
   <slot name="reset" delta="0.3">
     <move id="llj3" angle="20"/>  <move id="rlj3" angle="20"/>
@@ -22,18 +23,18 @@
     <move id="laj2" angle="30"/>  <move id="raj2" angle="-30"/>
   </slot>
   <slot name="liftLeg" delta="0.3">
-    <move id="rlj3" angle="24"/>  <move id="rlj4" angle="-59"/> <move id="rlj5" angle="35"/>
+    <move id="rlj3" angle="26"/>  <move id="rlj4" angle="-63"/> <move id="rlj5" angle="38"/>
   </slot>
   <slot name="drawBack" delta="0.3">
-    <move id="rlj3" angle="-7"/>  <move id="rlj4" angle="-87"/> <move id="rlj5" angle="50"/>
+    <move id="rlj3" angle="-6"/>  <move id="rlj4" angle="-81"/> <move id="rlj5" angle="51"/>
     <move id="laj1" angle="-60"/>
   </slot>
-  <slot name="swing" delta="0.17">
-    <move id="rlj3" angle="54"/>  <move id="rlj4" angle="-32"/> <move id="rlj5" angle="18"/>
+  <slot name="swing" delta="0.16">
+    <move id="rlj3" angle="62"/>  <move id="rlj4" angle="-39"/> <move id="rlj5" angle="11"/>
     <move id="laj1" angle="-120"/>
   </slot>
   <slot name="followThrough" delta="0.1">
-    <move id="rlj3" angle="39"/>  <move id="rlj4" angle="-17"/>
+    <move id="rlj3" angle="35"/>  <move id="rlj4" angle="-9"/>
   </slot>
   <slot name="retract" delta="0.3">
     <move id="rlj3" angle="30"/>  <move id="rlj4" angle="-60"/> <move id="rlj5" angle="30"/>

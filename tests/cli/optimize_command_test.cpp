@@ -78,9 +78,21 @@ TEST_F(OptimizeCommand, DefaultRunDirectoryIsUnderOutput) {
   EXPECT_TRUE(fs::exists(run / "summary.json"));
 }
 
-TEST_F(OptimizeCommand, TheShippedMainJobRuns) {
+TEST_F(OptimizeCommand, TheShippedBenchmarkJobRuns) {
   const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/benchmarks/rosenbrock4_random.cfg --out " +
                                (dir / "main").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "main" / "summary.json"));
+}
+
+TEST_F(OptimizeCommand, TheReadmesMainJobImprovesTheSideKick) {
+  // The thesis's side kick optimization, as shipped: 500 iterations x 5 experiments.
+  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_hcr.cfg --out " +
+                               (dir / "main").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir / "main" / "summary.json"));
+  EXPECT_EQ(summary["evaluations"], 500);
+  EXPECT_GT(summary["best"]["fitness"].get<double>(), 1.3 * summary["initial_fitness"].get<double>());
+  EXPECT_EQ(summary["best_behaviour"]["fell_fraction"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(dir / "main" / "best.xml"));
 }
