@@ -78,6 +78,8 @@ SettingsSchema OptimizeJob::schema() {
       {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
       {"objective", Value(""), "a built-in objective instead: sideKick, forwardKick, distanceKick"},
       {"objectiveTarget", Value(0.0), "distanceKick: the distance to kick to, m"},
+      {"validation", Value(0), "after the run, score the start and the best again on this many fresh "
+                               "experiments: the best of a noisy run is optimistic (0: off)", 0, 100000},
   };
   for (SettingSpec& spec : ExperimentSetup::schema()) {
     spec.required = false;  // a benchmark problem needs no behaviour
@@ -126,6 +128,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
     problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config), deriveSeed(seed_, 1));
   }
   repetitions_ = problem_->repetitions();
+  validation_experiments_ = static_cast<std::uint64_t>(config.integer("validation"));
 
   algorithm_ = selectPlugin(registry, PluginKind::Optimizer, config.at("algorithm"));
   Value executor_group = config.at("executor");
@@ -158,6 +161,28 @@ std::vector<Evaluation> OptimizeJob::evaluateBatch(const std::vector<ParameterVe
     out.push_back(combineRepetitions({results.begin() + std::ptrdiff_t(k * reps),
                                       results.begin() + std::ptrdiff_t((k + 1) * reps)}));
   return out;
+}
+
+// The winner of many noisy evaluations is the luckiest as much as the best: scoring it (and the
+// start) again on experiments no candidate has seen tells how good it really is.
+nlohmann::ordered_json OptimizeJob::validate(const ParameterVector& start, const ParameterVector& best,
+                                             std::ostream& log) {
+  constexpr std::uint64_t kFreshIds = std::uint64_t{1} << 48;  // beyond any run's own work items
+  const std::size_t n = static_cast<std::size_t>(validation_experiments_);
+  std::vector<ParameterVector> items(n, start);
+  items.insert(items.end(), n, best);
+  const std::vector<Evaluation> results = executor_instance_->evaluate(items, kFreshIds);
+  const Evaluation initial = combineRepetitions({results.begin(), results.begin() + std::ptrdiff_t(n)});
+  const Evaluation optimized = combineRepetitions({results.begin() + std::ptrdiff_t(n), results.end()});
+  auto describe = [&](const Evaluation& e) {
+    nlohmann::ordered_json out = {{"fitness", e.failure.empty() ? nlohmann::ordered_json(e.fitness) : nullptr}};
+    if (!e.failure.empty()) out["failure"] = e.failure;
+    out["behaviour"] = problem_->summarizeBest(e);
+    return out;
+  };
+  log << "validated on " << n << " fresh experiments each: start " << initial.fitness << ", best " << optimized.fitness
+      << '\n';
+  return {{"experiments", n}, {"initial", describe(initial)}, {"best", describe(optimized)}};
 }
 
 // numExp repetitions of an experiment without any noise would all be the same: try the starting
@@ -273,6 +298,8 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
                       recorder.best().any, recorder.best().fitness, optimizer_->status());
     }
     if (replaying) recorder.continueAfter(replayed);
+    if (validation_experiments_ > 0 && recorder.best().any && stop_reason != "interrupted")
+      summary["validation"] = validate(initialPoint(problem_->space()), recorder.best().parameters, log);
     executor_instance_->close();
   } catch (const std::exception& e) {
     finish(std::string("failed: ") + e.what());

@@ -60,6 +60,7 @@ class OptimizeJob {
 
  private:
   std::vector<Evaluation> evaluateBatch(const std::vector<ParameterVector>& batch, std::uint64_t first_id);
+  nlohmann::ordered_json validate(const ParameterVector& start, const ParameterVector& best, std::ostream& log);
   void checkRepetitions(std::ostream& log);
 
   std::filesystem::path config_file_;
@@ -72,6 +73,7 @@ class OptimizeJob {
   std::unique_ptr<Optimizer> optimizer_;
   std::unique_ptr<Executor> executor_instance_;
   int repetitions_ = 1;  // work items per candidate (numExp)
+  std::uint64_t validation_experiments_ = 0;
   std::string repetitions_note_;
 };
 

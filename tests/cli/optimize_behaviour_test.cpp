@@ -33,9 +33,10 @@ fs::path writeLua(const fs::path& dir, const std::string& text) {
 
 TEST(OptimizeBehaviour, AShortSideKickRunImprovesAndLeavesItsFiles) {
   const auto dir = testDir();
-  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 12;\n"));
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 12;\nvalidation = 4;\n"));
   const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("validated on 4 fresh experiments each"), std::string::npos) << r.out;
   for (const char* file : {"log.csv", "summary.json", "best.xml", "fitness.svg"})
     EXPECT_TRUE(fs::exists(dir / "run" / file)) << file;
   const auto summary = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
@@ -43,6 +44,12 @@ TEST(OptimizeBehaviour, AShortSideKickRunImprovesAndLeavesItsFiles) {
   EXPECT_GE(summary["best"]["fitness"].get<double>(), summary["initial_fitness"].get<double>());
   EXPECT_GT(summary["best_behaviour"]["ball_displacement_m"]["y"].get<double>(), 0.5);
   EXPECT_GT(summary["simulated_time_s"].get<double>(), 12 * 2 * 1.5);  // 24 experiments of seconds each
+  // The start and the best scored again on fresh experiments: numbers of their own.
+  const auto& validation = summary["validation"];
+  EXPECT_EQ(validation["experiments"], 4);
+  EXPECT_TRUE(validation["initial"]["fitness"].is_number());
+  EXPECT_TRUE(validation["best"]["behaviour"]["ball_distance_m"].is_number());
+  EXPECT_NE(validation["best"]["fitness"], summary["best"]["fitness"]);
   // The best behaviour loads back as a behaviour.
   const auto again = writeConfig(dir, "again.cfg",
       "behaviour = { file = \"" + (dir / "run" / "best.xml").string() + "\"; };\nexperiment = { waitAfter = 0.5; };\n");
