@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
+#include "skillforge/version.hpp"
 
 using namespace skillforge::test;
 namespace fs = std::filesystem;
@@ -60,7 +61,7 @@ TEST_F(BadPlugin, AnObjectFileIsNotASharedObject) {
 TEST_F(BadPlugin, MissingEntryPoints) {
   const auto r = runSkillforge("check " + cfg(config("name = \"not_a_plugin\";")), kFixtures);
   expectOneLineError(r, 2, {"skillforge_optimizer_not_a_plugin.so: not a SkillForge plugin",
-                            "exports no skillforge_abi_1"});
+                            "exports no skillforge_abi_" SKILLFORGE_STRINGIFY(SKILLFORGE_ABI_VERSION)});
 }
 
 TEST_F(BadPlugin, UnresolvedSymbolIsAnErrorNotAnAbort) {
@@ -74,7 +75,7 @@ TEST_F(BadPlugin, AnotherSdkAbiIsRefusedBeforeItsCodeRuns) {
   // The fixture's functions abort: reaching any of them would end the process with SIGABRT.
   const auto r = runSkillforge("check " + cfg(config("name = \"other_abi\";")), kFixtures);
   expectOneLineError(r, 2, {"skillforge_optimizer_other_abi.so: built against SkillForge SDK ABI 999",
-                            "this kernel has ABI 1", "rebuild the plugin"});
+                            "this kernel has ABI " SKILLFORGE_STRINGIFY(SKILLFORGE_ABI_VERSION), "rebuild the plugin"});
 }
 
 TEST_F(BadPlugin, AnotherStandardLibraryIsRefusedBeforeItsInfoRuns) {
