@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The forward kick as optimized by configs/thesis/forward_kick_cmaes.cfg (CMA-ES, seed 1;
-     docs/results.md): about 3.2 m on average over 20 fresh experiments with beam and sensor
-     noise and no fall, against 2.7 m and 30% falls for the hand-made one. The start of the
-     distance kicks, as in the thesis (§3.4.3). Written by the optimizer as best.xml. -->
+     docs/results.md), its best.xml: 2.8-3.2 m on average over fresh experiments with beam and
+     sensor noise and 0-4% falls, against 2.7 m and 30% falls for the hand-made one. The start
+     of the distance kicks, as in the thesis (§3.4.3). -->
 <behavior name="ForwardKickRight" type="SlotBehavior">
   <slot name="reset" delta="0.3">
     <move id="llj3" angle="20"/>
