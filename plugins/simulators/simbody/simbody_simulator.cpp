@@ -21,8 +21,8 @@ class SimbodySimulator final : public Simulator {
   static SettingsSchema schema() {
     return {
         {"mode", Value("fast"),
-         "\"fast\": velocity-level stepper, one step per 20 ms cycle (as SimSpark's ODE); "
-         "\"compliant\": Simbody's compliant contact with a small fixed step, the reference"},
+         "\"fast\": rigid contact, one step per 20 ms cycle (as SimSpark's ODE); "
+         "\"compliant\": Simbody's compliant contact forces with small steps, the reference"},
         {"solverIterations", Value(30), "fast mode: Gauss-Seidel sweeps per step", 1, 1000},
         {"compliantStep", Value(0.0005), "compliant mode: integrator step, s (must divide 0.02)", 1e-5, 0.002},
         {"motorTorqueLimit", Value(kMotorTorqueLimit_Nm), "hinge motor torque limit, N m (SimSpark: 10)", 0.1, 1000},
@@ -44,31 +44,25 @@ class SimbodySimulator final : public Simulator {
         clearance_(context.settings.real("beamClearance")),
         random_(context.seed) {
     const Settings& s = context.settings;
-    const std::string& mode = s.text("mode");
-    if (mode == "fast") {
-      VelocityStepperParams params;
-      params.iterations = static_cast<int>(s.integer("solverIterations"));
-      params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
-      params.ground_friction = s.real("groundFriction");
-      params.ball_restitution = s.real("ballRestitution");
-      stepper_ = std::make_unique<VelocityStepper>(params);
-    } else if (mode == "compliant") {
+    VelocityStepperParams params;
+    params.iterations = static_cast<int>(s.integer("solverIterations"));
+    params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
+    params.ground_friction = s.real("groundFriction");
+    params.ball_restitution = s.real("ballRestitution");
+    const Value& mode = s.at("mode");
+    if (mode.asString() == "compliant") {
       const Value& step = s.at("compliantStep");
       const double per_cycle = kAgentCycle_s / step.asFloat();
       if (std::abs(per_cycle - std::round(per_cycle)) > 1e-6)
         throw InputError(step.where.describe() + ": 'compliantStep' = " + std::to_string(step.asFloat()) +
                          " does not divide the 0.02 s agent cycle; use e.g. 0.001 or 0.0005");
-      VelocityStepperParams params;
       params.compliant_contact = true;
       params.compliant_step_s = step.asFloat();
-      params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
-      params.ground_friction = s.real("groundFriction");
-      params.ball_restitution = s.real("ballRestitution");
-      stepper_ = std::make_unique<VelocityStepper>(params);
-    } else {
-      const Value& where = s.at("mode");
-      throw InputError(where.where.describe() + ": 'mode' must be \"fast\" or \"compliant\", not \"" + mode + "\"");
+    } else if (mode.asString() != "fast") {
+      throw InputError(mode.where.describe() + ": 'mode' must be \"fast\" or \"compliant\", not \"" +
+                       mode.asString() + "\"");
     }
+    stepper_ = std::make_unique<VelocityStepper>(params);
     reset(context.seed);
   }
 
