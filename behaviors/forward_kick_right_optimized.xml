@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The forward kick as optimized by configs/thesis/forward_kick_cmaes.cfg (CMA-ES, seed 1;
-     docs/results.md), its best.xml: 2.8-3.2 m on average over fresh experiments with beam and
-     sensor noise and 0-4% falls, against 2.7 m and 30% falls for the hand-made one. The start
-     of the distance kicks, as in the thesis (§3.4.3). -->
+     docs/results.md), its best.xml: 3.7 m on average over 50 fresh experiments with beam and
+     sensor noise and no fall, against 2.7 m and 30% falls for the hand-made one. The start of
+     the distance kicks, as in the thesis (§3.4.3). -->
 <behavior name="ForwardKickRight" type="SlotBehavior">
   <slot name="reset" delta="0.3">
     <move id="llj3" angle="20"/>
@@ -18,52 +18,52 @@
     <move id="laj1" angle="-90"/>
     <move id="raj1" angle="-90"/>
   </slot>
-  <slot name="shiftWeight" delta="0.5395770092373373">
-    <move id="llj2" angle="-11.694134724820366"/>
-    <move id="rlj2" angle="-15.860468330507338"/>
-    <move id="llj6" angle="15.62367681760212"/>
-    <move id="rlj6" angle="16.803460203929532"/>
-    <move id="llj3" angle="20.991094886617592"/>
-    <move id="llj4" angle="-28.656940969091412"/>
-    <move id="llj5" angle="14.584957718573822"/>
+  <slot name="shiftWeight" delta="0.4249588236021205">
+    <move id="llj2" angle="-4.498066904753469"/>
+    <move id="rlj2" angle="1.070649874445424"/>
+    <move id="llj6" angle="10.375457631170404"/>
+    <move id="rlj6" angle="13.847145242545476"/>
+    <move id="llj3" angle="15.851428257431973"/>
+    <move id="llj4" angle="-29.012588998467045"/>
+    <move id="llj5" angle="8.22521832776774"/>
   </slot>
-  <slot name="balance" delta="0.02060649574977136">
-    <move id="laj2" angle="33.81149869670885"/>
-    <move id="raj2" angle="-32.31494356433447"/>
+  <slot name="balance" delta="0.20976996286278238">
+    <move id="laj2" angle="26.373988660781528"/>
+    <move id="raj2" angle="-29.144811248257376"/>
   </slot>
-  <slot name="liftLeg" delta="0.09321371909736606">
-    <move id="rlj3" angle="30.473243329400525"/>
-    <move id="rlj4" angle="-68.0824074959794"/>
-    <move id="rlj5" angle="39.910586442177724"/>
+  <slot name="liftLeg" delta="0.20485460906229758">
+    <move id="rlj3" angle="19.261698906390137"/>
+    <move id="rlj4" angle="-54.78998262682915"/>
+    <move id="rlj5" angle="44.584434445132594"/>
   </slot>
-  <slot name="drawBack" delta="0.2948726611733794">
-    <move id="rlj3" angle="-5.82871351050579"/>
-    <move id="rlj4" angle="-87.04722872257679"/>
-    <move id="rlj5" angle="50.94622557099767"/>
-    <move id="laj1" angle="-58.777249416808175"/>
+  <slot name="drawBack" delta="0.43222302924510236">
+    <move id="rlj3" angle="-8.915655314450564"/>
+    <move id="rlj4" angle="-80.97115545044085"/>
+    <move id="rlj5" angle="54.24107929351376"/>
+    <move id="laj1" angle="-62.84958526245722"/>
   </slot>
-  <slot name="swing" delta="0.16380881752136162">
-    <move id="rlj3" angle="61.10471034130991"/>
-    <move id="rlj4" angle="-34.53544306789489"/>
-    <move id="rlj5" angle="8.527829122174825"/>
-    <move id="laj1" angle="-113.38298462792088"/>
+  <slot name="swing" delta="0.09649404128441931">
+    <move id="rlj3" angle="69.9552982574784"/>
+    <move id="rlj4" angle="-34.45945715323472"/>
+    <move id="rlj5" angle="18.606784981956284"/>
+    <move id="laj1" angle="-117.40476466888961"/>
   </slot>
-  <slot name="followThrough" delta="0.05346971532077802">
-    <move id="rlj3" angle="33.053403992519236"/>
-    <move id="rlj4" angle="-9.566844975668834"/>
+  <slot name="followThrough" delta="0.12938423539496693">
+    <move id="rlj3" angle="42.27586656942573"/>
+    <move id="rlj4" angle="-9.77574670515167"/>
   </slot>
-  <slot name="retract" delta="0.11710807500082482">
-    <move id="rlj3" angle="27.932182904189617"/>
-    <move id="rlj4" angle="-62.3404653051175"/>
-    <move id="rlj5" angle="32.96441508620399"/>
-    <move id="laj1" angle="-90.08486854870807"/>
+  <slot name="retract" delta="0.16492424505493566">
+    <move id="rlj3" angle="29.669847893522725"/>
+    <move id="rlj4" angle="-71.35708915831141"/>
+    <move id="rlj5" angle="25.79637097167053"/>
+    <move id="laj1" angle="-91.47102832495091"/>
   </slot>
-  <slot name="lower" delta="0.2426248164536054">
-    <move id="rlj3" angle="17.51898799525636"/>
-    <move id="rlj4" angle="-38.583705180063625"/>
-    <move id="rlj5" angle="24.454747329278643"/>
-    <move id="laj2" angle="10.9494844435484"/>
-    <move id="raj2" angle="-4.322106216598174"/>
+  <slot name="lower" delta="0.23079961107022512">
+    <move id="rlj3" angle="25.758197054462748"/>
+    <move id="rlj4" angle="-35.62688916411626"/>
+    <move id="rlj5" angle="14.216248862962422"/>
+    <move id="laj2" angle="15.228306312862255"/>
+    <move id="raj2" angle="-0.2898112120742091"/>
   </slot>
   <slot name="resetEnd" delta="0.5">
     <move id="llj3" angle="20"/>
