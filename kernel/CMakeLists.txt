@@ -21,6 +21,10 @@ add_library(skillforge_kernel STATIC
   src/nearest_name.cpp
   src/objective.cpp
   src/optimization_problem.cpp
+  src/plan_job.cpp
+  src/plan_svg.cpp
+  src/planning_domain.cpp
+  src/planning_problem.cpp
   src/optimize_job.cpp
   src/plugin_library.cpp
   src/plugin_objects.cpp
@@ -47,7 +51,8 @@ add_executable(skillforge
   app/command_check.cpp
   app/command_optimize.cpp
   app/command_plugins.cpp
-  app/command_run.cpp)
+  app/command_run.cpp
+  app/command_plan.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

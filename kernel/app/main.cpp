@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addCheckCommand(app, exit_code);
   skillforge::cli::addOptimizeCommand(app, exit_code);
   skillforge::cli::addRunCommand(app, exit_code);
+  skillforge::cli::addPlanCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -167,7 +167,37 @@ class CheckedSimulator final : public Simulator {
   std::string who_;
 };
 
+// A search plugin's plan must be a path the problem can check: states from the initial one,
+// one action fewer than states.
+class CheckedSearchMethod final : public SearchMethod {
+ public:
+  CheckedSearchMethod(std::shared_ptr<SearchMethod> inner, std::string who) : inner_(std::move(inner)), who_(std::move(who)) {}
+  SearchResult solve(SearchProblem& problem, const SearchLimits& limits) override {
+    SearchResult r;
+    try {
+      r = inner_->solve(problem, limits);
+    } catch (const InputError&) {
+      throw;  // the problem's, not the plugin's
+    } catch (const std::exception& e) {
+      throw RuntimeError(who_ + " failed in solve(): " + oneLine(e.what()));
+    }
+    if (r.states.empty() || r.actions.size() + 1 != r.states.size())
+      throw RuntimeError(who_ + ": solve() returned " + std::to_string(r.states.size()) + " states for " +
+                         std::to_string(r.actions.size()) + " actions; a plan has one state more than actions");
+    return r;
+  }
+
+ private:
+  std::shared_ptr<SearchMethod> inner_;
+  std::string who_;
+};
+
 }  // namespace
+
+std::unique_ptr<SearchMethod> makeSearchMethod(const PluginLibrary& plugin, const SearchMethodContext& context) {
+  auto made = createFromPlugin<SearchMethod>(plugin, "skillforge_create_search", context);
+  return std::make_unique<CheckedSearchMethod>(std::move(made), plugin.label());
+}
 
 std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const SimulatorContext& context) {
   auto made = createFromPlugin<Simulator>(plugin, "skillforge_create_simulator", context);

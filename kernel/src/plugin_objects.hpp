@@ -10,6 +10,7 @@
 #include "plugin_library.hpp"
 #include "skillforge/executor.hpp"
 #include "skillforge/optimizer.hpp"
+#include "skillforge/search.hpp"
 #include "skillforge/simulator.hpp"
 #include "skillforge/skill.hpp"
 
@@ -21,5 +22,6 @@ std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const Execut
 // The skills it builds also keep the library loaded and name the plugin in their errors.
 std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context);
 std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const SimulatorContext& context);
+std::unique_ptr<SearchMethod> makeSearchMethod(const PluginLibrary& plugin, const SearchMethodContext& context);
 
 }  // namespace skillforge::kernel

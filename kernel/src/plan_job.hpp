@@ -1,0 +1,59 @@
+// `skillforge plan`: one planning problem from a config, solved by a search plugin.
+//   domain = "../domains/domain_I.cfg";
+//   search = { name = "astar"; };
+//   start = { x = -3.8; y = 0.0; theta = 0.0; };
+//   ball  = { x = 4.0; y = 0.0; };
+//   goal  = { x = 3.5; y = 0.0; theta = 0.0; positionTolerance = 0.2; orientationTolerance = 15.0; };
+//   obstacles = ( [1.0, -0.8], [-1.0, 0.2] );
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planning_problem.hpp"
+#include "plugin_registry.hpp"
+#include "plugin_selection.hpp"
+#include "skillforge/search.hpp"
+
+namespace skillforge::kernel {
+
+struct PlanOutcome {
+  std::vector<std::string> actions;
+  std::vector<PlanPose> poses;  // the start, then after each action (predicted)
+  double predicted_duration_s = 0;
+  PlanPose final_pose;
+  double position_error_m = 0, orientation_error_deg = 0;
+  bool reached_goal = false;
+  std::size_t expanded = 0;
+  double planning_time_ms = 0;
+  double cost = 0;
+};
+
+class PlanJob {
+ public:
+  static SettingsSchema schema();
+  // Throws InputError for anything wrong in the config, its domain or its search plugin.
+  PlanJob(const std::filesystem::path& config_file, PluginRegistry& registry);
+
+  PlanOutcome plan() const;
+  const std::string& name() const { return name_; }
+  const PlanningSpec& spec() const { return spec_; }
+  const PlanningDomain& domain() const { return domain_; }
+  std::string searchName() const { return search_.plugin->info().name; }
+
+ private:
+  std::string name_;
+  PlanningDomain domain_;
+  PlanningSpec spec_;
+  SearchLimits limits_;
+  SelectedPlugin search_;
+  std::unique_ptr<SearchMethod> method_;
+};
+
+nlohmann::ordered_json toJson(const PlanOutcome& outcome);
+
+}  // namespace skillforge::kernel

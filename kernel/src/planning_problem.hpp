@@ -1,0 +1,96 @@
+// The planning engine (thesis ch. 4): a state is the agent's pose (x, y, heading) and the ball,
+// in field coordinates; an action's effect applies in the agent's frame. Costs and heuristics
+// are normalized as the thesis does (eq. 4.2-4.6) and obstacles penalize the states near them
+// (eq. 4.7-4.8). It is an SDK SearchProblem, so any search plugin solves it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "planning_domain.hpp"
+#include "skillforge/search.hpp"
+
+namespace skillforge::kernel {
+
+struct PlanPose {
+  double x_m = 0, y_m = 0, theta_deg = 0;
+};
+
+struct PlanPoint {
+  double x_m = 0, y_m = 0;
+};
+
+enum class PlanHeuristic {
+  Time,    // remaining distance at the fastest walk + remaining turn at the fastest turn, in the
+           // cost's units: never overestimates, so A* plans are the cheapest
+  Thesis,  // eq. 4.5 + 4.6, the orientation weighing more near the goal: quicker, not optimal
+};
+
+struct PlanningSpec {
+  PlanPose start;
+  std::optional<std::size_t> start_previous;  // the action the agent is in the middle of
+  PlanPoint ball;
+  PlanPose goal;
+  double position_tolerance_m = 0.2, orientation_tolerance_deg = 15;
+  double adaptive_fraction = 0;  // > 0: position tolerance >= this x the start's distance (§4.3.6)
+  std::optional<PlanPoint> ball_goal;
+  double ball_tolerance_m = 0.2;
+  std::vector<PlanPoint> obstacles;
+  double obstacle_radius_m = 1.0, obstacle_weight = 1.0;
+  PlanHeuristic heuristic = PlanHeuristic::Time;
+  // State identity for the search: 0 = half the tolerances.
+  double key_position_m = 0, key_orientation_deg = 0;
+};
+
+// The thesis's normalizations, one per equation.
+double timeBetweenStates(double distance_m, double min_speed_m_s);                      // eq. 4.3
+double normalizedCost(double sum_of_durations_s, double time_between_start_and_goal_s);  // eq. 4.4
+double distanceHeuristic(double distance_m, double start_distance_m);                   // eq. 4.5
+double orientationHeuristic(double difference_deg, double worst_deg = 180.0);           // eq. 4.6
+double obstaclePenalty(double distance_m, double radius_m);                             // eq. 4.7
+double obstaclesPenalty(const PlanPoint& at, const std::vector<PlanPoint>& obstacles, double radius_m);  // eq. 4.8
+
+// The smallest difference between two headings, degrees in [0, 180].
+double headingDifference(double a_deg, double b_deg);
+
+class PlanningProblem final : public SearchProblem {
+ public:
+  struct State {
+    PlanPose agent;
+    PlanPoint ball;
+    std::int32_t last_action = -1;  // -1: none yet
+  };
+
+  PlanningProblem(const PlanningDomain& domain, const PlanningSpec& spec);
+
+  StateId initial() override;
+  void successors(StateId state, std::vector<Successor>& out) override;
+  double heuristic(StateId state) override;
+  bool isGoal(StateId state) override;
+  std::uint64_t key(StateId state) override;
+
+  const State& state(StateId id) const { return states_[id]; }
+  double positionTolerance_m() const { return position_tolerance_m_; }
+  // The normalizer of costs: eq. 4.3 from start to goal (distance and turn).
+  double referenceTime_s() const { return reference_time_s_; }
+  // Whether an action may follow in this state (previous actions and preconditions).
+  bool allowed(const State& s, std::size_t action) const;
+  // The distance still to cover: to the ball, the ball to its goal, then to the agent's goal.
+  double stagedDistance(const State& s) const;
+
+ private:
+  const PlanningDomain& domain_;
+  PlanningSpec spec_;
+  std::vector<State> states_;
+  double position_tolerance_m_ = 0;
+  double reference_time_s_ = 1;
+  double fastest_speed_m_s_ = 0, fastest_turn_deg_s_ = 0;
+  bool combined_moves_ = false;  // some action both walks and turns
+  // By last action (+1; 0 = none): which actions may follow it, as a class. Two states that
+  // differ only in a last action of the same class have the same future: one key.
+  std::vector<std::int64_t> follow_class_;
+  double start_distance_m_ = 1;
+};
+
+}  // namespace skillforge::kernel
