@@ -40,6 +40,7 @@ add_executable(skillforge_tests
   skills/step_cpg_model_test.cpp
   behaviours/shipped_behaviours_test.cpp
   optimizers/optimizer_test.cpp
+  planning/planning_test.cpp
   simulation/nao_model_test.cpp
   simulation/simbody_bad_input_test.cpp
   simulation/simbody_determinism_test.cpp
@@ -54,6 +55,7 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
+                 skillforge_search_astar skillforge_search_greedy
                  ${fixture_targets})
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
