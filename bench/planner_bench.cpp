@@ -1,0 +1,56 @@
+// Planner speed: planning time and expansions per second for the thesis's five experiments
+// (table 4.3) with each search plugin. The thesis planned inside its 20 ms agent cycle.
+//   ./build/bin/skillforge_bench_planner
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "plan_job.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace skillforge::kernel;
+
+const PlanJob& job(int experiment, const std::string& search) {
+  static PluginRegistry registry({fs::path(SKILLFORGE_PLUGIN_DIR)});
+  static std::map<std::string, std::unique_ptr<PlanJob>> jobs;
+  const std::string key = std::to_string(experiment) + search;
+  auto& slot = jobs[key];
+  if (!slot) {
+    std::ifstream in(std::string(SKILLFORGE_SOURCE_DIR) + "/configs/planning/plan_exp" + std::to_string(experiment) + ".cfg");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("\"astar\""), 7, "\"" + search + "\"");
+    text.replace(text.find("../../domains/"), 14, std::string(SKILLFORGE_SOURCE_DIR) + "/domains/");
+    const fs::path file = fs::temp_directory_path() / ("skillforge_bench_plan" + key + ".cfg");
+    std::ofstream(file) << text;
+    slot = std::make_unique<PlanJob>(file, registry);
+  }
+  return *slot;
+}
+
+void plan(benchmark::State& state, const std::string& search) {
+  const PlanJob& j = job(static_cast<int>(state.range(0)), search);
+  double expanded = 0;
+  bool reached = true;
+  for (auto _ : state) {
+    const PlanOutcome o = j.plan();
+    expanded += static_cast<double>(o.expanded);
+    reached = reached && o.reached_goal;
+  }
+  state.counters["expanded"] = benchmark::Counter(expanded / double(state.iterations()));
+  state.counters["expansions_per_s"] = benchmark::Counter(expanded, benchmark::Counter::kIsRate);
+  if (!reached) state.SkipWithError("the goal was not reached");
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(plan, astar, std::string("astar"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(plan, greedy, std::string("greedy"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
