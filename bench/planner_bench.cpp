@@ -23,10 +23,10 @@ const PlanJob& job(int experiment, const std::string& search) {
   const std::string key = std::to_string(experiment) + search;
   auto& slot = jobs[key];
   if (!slot) {
-    std::ifstream in(std::string(SKILLFORGE_SOURCE_DIR) + "/configs/planning/plan_exp" + std::to_string(experiment) + ".cfg");
+    std::ifstream in(std::string(SKILLFORGE_SOURCE_DIR) + "/configs/plan_exp" + std::to_string(experiment) + ".cfg");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     text.replace(text.find("\"astar\""), 7, "\"" + search + "\"");
-    text.replace(text.find("../../domains/"), 14, std::string(SKILLFORGE_SOURCE_DIR) + "/domains/");
+    text.replace(text.find("../domains/"), 11, std::string(SKILLFORGE_SOURCE_DIR) + "/domains/");
     const fs::path file = fs::temp_directory_path() / ("skillforge_bench_plan" + key + ".cfg");
     std::ofstream(file) << text;
     slot = std::make_unique<PlanJob>(file, registry);

@@ -20,7 +20,7 @@ using namespace skillforge::kernel;
 namespace fs = std::filesystem;
 
 std::string domainFile(const std::string& name) { return std::string(kSourceDir) + "/domains/" + name; }
-std::string planConfig(const std::string& name) { return std::string(kSourceDir) + "/configs/planning/" + name; }
+std::string planConfig(const std::string& name) { return std::string(kSourceDir) + "/configs/" + name; }
 
 std::unique_ptr<SearchMethod> searchPlugin(PluginRegistry& registry, const std::string& name) {
   Value n(name);
@@ -131,7 +131,7 @@ TEST_P(ThesisExperiments, PlansRespectPreviousActionsAndPreconditionsAndReachThe
   std::string text = readFile(planConfig("plan_exp" + std::to_string(experiment) + ".cfg"));
   text.replace(text.find("\"astar\""), 7, "\"" + search + "\"");
   const std::string domain = std::string(kSourceDir) + "/domains/";
-  text.replace(text.find("../../domains/"), 14, domain);
+  text.replace(text.find("../domains/"), 11, domain);
   const auto file = writeConfig(dir, "plan.cfg", text);
   PluginRegistry registry({fs::path(kPluginDir)});
   const PlanJob job(file, registry);
