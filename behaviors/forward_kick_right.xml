@@ -3,8 +3,9 @@
      optimized. The weight moves onto the left leg (straighter, for foot clearance), the right
      leg lifts, draws back with the knee bent and swings through the ball (+x) snapping the knee
      straight, then returns. Hand-made starting point for the optimizer, written for SimSpark's
-     NAO and tried by hand on the Simbody NAO (fast mode): the ball goes about 4 m, and with beam and sensor noise it still does not
-     fall (3.4 m on average). -->
+     NAO and tried by hand on the Simbody NAO (fast mode): the ball goes about 4 m without noise;
+     with the optimization configs' beam and sensor noise the robot falls in about 30% of the
+     experiments (2.7 m on average). forward_kick_right_optimized.xml does better. -->
 <behavior name="ForwardKickRight" type="SlotBehavior">
   <slot name="reset" delta="0.3">
     <move id="llj3" angle="20"/>  <move id="rlj3" angle="20"/>
