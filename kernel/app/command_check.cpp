@@ -1,19 +1,38 @@
 // skillforge check CONFIG: reads the config and creates every plugin it names, running nothing.
+// The config's kind follows from its keys: what only an optimization has (an algorithm, an
+// objective, a budget, a benchmark problem), `domain` (plan), else a run.
 #include <iostream>
 
 #include "commands.hpp"
+#include "config_file.hpp"
 #include "optimize_job.hpp"
+#include "plan_job.hpp"
+#include "run_job.hpp"
 
 namespace skillforge::cli {
 
 void addCheckCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("check", "Check a config and load every plugin it names; exit 0 or a clear error");
+  auto* cmd = app.add_subcommand("check", "Check a config (optimize, run or plan) and load every plugin it names");
   auto config = std::make_shared<std::string>();
   cmd->add_option("CONFIG", *config, "the config file")->required();
   cmd->callback([config, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
-    kernel::OptimizeJob job(*config, registry, {});
-    std::cout << *config << ": ok\n";
+    const Settings given = kernel::readConfigFile(*config);
+    const char* kind;
+    bool optimize = false;
+    for (const char* key : {"algorithm", "objective", "objectiveScript", "budget", "nMax", "problem"})
+      optimize = optimize || given.find(key) != nullptr;
+    if (optimize) {
+      kernel::OptimizeJob job(*config, registry, {});
+      kind = "an optimize config";
+    } else if (given.find("domain")) {
+      kernel::PlanJob job(*config, registry);
+      kind = "a plan config";
+    } else {
+      kernel::RunJob job(*config, registry, std::nullopt);
+      kind = "a run config";
+    }
+    std::cout << *config << ": ok (" << kind << ")\n";
     exit_code = 0;
   });
 }

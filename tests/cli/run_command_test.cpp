@@ -61,5 +61,15 @@ TEST(RunCommand, AnUnknownBehaviourTypeSuggestsTheKnownModels) {
   expectOneLineError(r, 2, {"slotbehaviour", "slot"});
 }
 
+TEST(CheckCommand, KnowsRunPlanAndOptimizeConfigs) {
+  for (const auto& [config, kind] : {std::pair{"kicks/side_kick_left.cfg", "a run config"},
+                                     std::pair{"plan_exp2.cfg", "a plan config"},
+                                     std::pair{"thesis/side_kick_hcr.cfg", "an optimize config"}}) {
+    const auto r = runSkillforge("check '" + shippedConfig(config) + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string(": ok (") + kind + ")"), std::string::npos) << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace skillforge::test
