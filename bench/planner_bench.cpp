@@ -17,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace skillforge::kernel;
 
+// `search` is a plugin name, or "astar_w3": weighted A*, weight 3.
 const PlanJob& job(int experiment, const std::string& search) {
   static PluginRegistry registry({fs::path(SKILLFORGE_PLUGIN_DIR)});
   static std::map<std::string, std::unique_ptr<PlanJob>> jobs;
@@ -25,7 +26,8 @@ const PlanJob& job(int experiment, const std::string& search) {
   if (!slot) {
     std::ifstream in(std::string(SKILLFORGE_SOURCE_DIR) + "/configs/plan_exp" + std::to_string(experiment) + ".cfg");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    text.replace(text.find("\"astar\""), 7, "\"" + search + "\"");
+    const std::string plugin = search == "astar_w3" ? "\"astar\"; weight = 3.0" : "\"" + search + "\"";
+    text.replace(text.find("\"astar\""), 7, plugin);
     text.replace(text.find("../domains/"), 11, std::string(SKILLFORGE_SOURCE_DIR) + "/domains/");
     const fs::path file = fs::temp_directory_path() / ("skillforge_bench_plan" + key + ".cfg");
     std::ofstream(file) << text;
@@ -51,6 +53,7 @@ void plan(benchmark::State& state, const std::string& search) {
 }  // namespace
 
 BENCHMARK_CAPTURE(plan, astar, std::string("astar"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(plan, astar_weight3, std::string("astar_w3"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan, greedy, std::string("greedy"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -129,7 +129,7 @@ TEST_P(ThesisExperiments, PlansRespectPreviousActionsAndPreconditionsAndReachThe
   const auto [experiment, search] = GetParam();
   const auto dir = testDir();
   std::string text = readFile(planConfig("plan_exp" + std::to_string(experiment) + ".cfg"));
-  text.replace(text.find("\"astar\""), 7, "\"" + search + "\"");
+  text.replace(text.find("\"astar\""), 7, search == "astar_w3" ? "\"astar\"; weight = 3.0" : "\"" + search + "\"");
   const std::string domain = std::string(kSourceDir) + "/domains/";
   text.replace(text.find("../domains/"), 11, domain);
   const auto file = writeConfig(dir, "plan.cfg", text);
@@ -139,14 +139,15 @@ TEST_P(ThesisExperiments, PlansRespectPreviousActionsAndPreconditionsAndReachThe
   EXPECT_TRUE(plan.reached_goal);
   expectValidPlan(job.domain(), job.spec(), plan);
   // Where a detour exists (obstacle setups A and B), the plan keeps clear of the obstacles.
-  if (search == "astar")
+  if (search != "greedy")  // greedy looks at the heuristic only: the penalties do not steer it
     for (const PlanPose& p : plan.poses)
       for (const PlanPoint& o : job.spec().obstacles)
         EXPECT_GE(std::hypot(p.x_m - o.x_m, p.y_m - o.y_m), 0.3) << "at (" << p.x_m << ", " << p.y_m << ")";
 }
 
 INSTANTIATE_TEST_SUITE_P(Planning, ThesisExperiments,
-                         ::testing::Combine(::testing::Values(1, 2, 3, 4, 5), ::testing::Values("astar", "greedy")));
+                         ::testing::Combine(::testing::Values(1, 2, 3, 4, 5),
+                                            ::testing::Values("astar", "astar_w3", "greedy")));
 
 // Records what a search method expands, to check what it answers when cut off.
 class Recorder final : public SearchProblem {

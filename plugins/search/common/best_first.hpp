@@ -17,8 +17,10 @@
 
 namespace skillforge::search {
 
+// f = g + weight * h with UseCost (weight 1: A*; above 1: weighted A*, quicker, its plans at
+// most `weight` times the cheapest's cost), f = h without.
 template <bool UseCost>
-SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits) {
+SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits, double weight = 1.0) {
   struct Node {
     StateId state;
     std::int64_t parent;
@@ -40,7 +42,7 @@ SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits) {
 
   const StateId start = problem.initial();
   nodes.push_back({start, -1, 0, 0.0, problem.heuristic(start)});
-  open.push({UseCost ? nodes[0].h : nodes[0].h, nodes[0].h, 0});
+  open.push({UseCost ? weight * nodes[0].h : nodes[0].h, nodes[0].h, 0});
   best_g[problem.key(start)] = 0.0;
 
   SearchResult result;
@@ -74,7 +76,7 @@ SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits) {
       best_g[k] = g;
       const double h = problem.heuristic(s.state);
       nodes.push_back({s.state, static_cast<std::int64_t>(top.node), s.action, g, h});
-      open.push({UseCost ? g + h : h, h, nodes.size() - 1});
+      open.push({UseCost ? g + weight * h : h, h, nodes.size() - 1});
     }
   }
   result.reached_goal = goal != SIZE_MAX;
