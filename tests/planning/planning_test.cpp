@@ -22,11 +22,13 @@ namespace fs = std::filesystem;
 std::string domainFile(const std::string& name) { return std::string(kSourceDir) + "/domains/" + name; }
 std::string planConfig(const std::string& name) { return std::string(kSourceDir) + "/configs/" + name; }
 
+// The plugin with its default settings, as a config naming it would get it.
 std::unique_ptr<SearchMethod> searchPlugin(PluginRegistry& registry, const std::string& name) {
-  Value n(name);
-  const PluginLibrary& plugin = registry.get(PluginKind::SearchMethod, n);
-  static const Settings none = Value::group();
-  return makeSearchMethod(plugin, SearchMethodContext{none});
+  Value group = Value::group();
+  group.set("name", Value(name));
+  static std::vector<std::unique_ptr<SelectedPlugin>> kept;  // the settings outlive the method
+  kept.push_back(std::make_unique<SelectedPlugin>(selectPlugin(registry, PluginKind::SearchMethod, group)));
+  return makeSearchMethod(*kept.back()->plugin, SearchMethodContext{kept.back()->settings});
 }
 
 // Dijkstra over the same problem and keys: the cheapest cost, found by brute force.
