@@ -9,7 +9,7 @@
 namespace skillforge::kernel {
 namespace {
 
-constexpr double kInsideObstacle_m = 0.3;
+constexpr double kInsideObstacle_m = 0.3;  // a goal this near an obstacle's centre is in it
 
 PlanPose pose(const Value& group, const char* what) {
   const SettingsSchema schema = {
@@ -97,7 +97,7 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
     const PlanPoint p{o.items()[0].asFloat(), o.items()[1].asFloat()};
     if (std::hypot(p.x_m - spec_.goal.x_m, p.y_m - spec_.goal.y_m) < kInsideObstacle_m)
       throw InputError(goal_group.where.describe() + ": the goal is inside the obstacle at " + o.where.describe() +
-                       " (within " + std::to_string(kInsideObstacle_m).substr(0, 3) + " m of its centre)");
+                       " (within 0.3 m of its centre); move the goal or the obstacle");
     spec_.obstacles.push_back(p);
   }
   spec_.obstacle_radius_m = config.real("obstacleRadius");
