@@ -14,6 +14,7 @@ add_library(skillforge_kernel STATIC
   src/config_file.cpp
   src/elf_symbols.cpp
   src/experiment.cpp
+  src/fidelity.cpp
   src/experiment_json.cpp
   src/experiment_setup.cpp
   src/joint_controller.cpp
@@ -52,7 +53,8 @@ add_executable(skillforge
   app/command_optimize.cpp
   app/command_plugins.cpp
   app/command_run.cpp
-  app/command_plan.cpp)
+  app/command_plan.cpp
+  app/command_fidelity.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,6 +45,7 @@ add_executable(skillforge_tests
   simulation/simbody_bad_input_test.cpp
   simulation/simbody_determinism_test.cpp
   simulation/simbody_physics_test.cpp
+  simulation/fidelity_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)

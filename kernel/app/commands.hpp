@@ -11,5 +11,6 @@ void addCheckCommand(CLI::App& app, int& exit_code);
 void addOptimizeCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addPlanCommand(CLI::App& app, int& exit_code);
+void addFidelityCommand(CLI::App& app, int& exit_code);
 
 }  // namespace skillforge::cli

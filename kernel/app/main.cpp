@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addOptimizeCommand(app, exit_code);
   skillforge::cli::addRunCommand(app, exit_code);
   skillforge::cli::addPlanCommand(app, exit_code);
+  skillforge::cli::addFidelityCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
