@@ -183,6 +183,7 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
     sim.reset(1);
     sim.beamAgent(-5, 0, 0);
     sim.placeBall({0, 0, 0.042}, {3, 0, 0});
+    const double kicked_s = sim.perception().time_s;
     std::vector<double> rec_x, sim_x;
     for (std::size_t k = 1; k < t.rows.size(); ++k) {
       sim.step(zero());
@@ -190,7 +191,7 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
       rec_x.push_back(t.rows[k][bx]);
       sim_x.push_back(g.ball_position_m.x);
       if (r.ball_stop_time_simulated_s == 0 && std::hypot(g.ball_velocity_m_s.x, g.ball_velocity_m_s.y) < kBallStillSpeed_m_s)
-        r.ball_stop_time_simulated_s = sim.perception().time_s - 0;  // from the kick
+        r.ball_stop_time_simulated_s = sim.perception().time_s - kicked_s;
     }
     r.ball_stop_simulated_m = sim_x.back();
     plot(plots_dir, "ball_roll.svg", "the ball sent at 3 m/s: x", "m", rec_x, sim_x);
