@@ -14,7 +14,7 @@ constexpr int kMaxContactRows = 3 * 64;  // more contacts than this are left out
 constexpr int kMaxRows = kMaxContactRows + kJoints;  // and a stop row per saturated joint
 constexpr int kLimitSlot = 3 * kMaxContactIds;
 constexpr double kLimitMargin_rad = 0.1;
-constexpr int kSaturationPasses = 4;
+constexpr int kSaturationPasses = static_cast<int>(kJointCount) + 1;  // each pass pins at least one more
 
 double jointMin_rad(std::size_t j) { return skillforge::kJoints[j].min_deg * Pi / 180; }
 double jointMax_rad(std::size_t j) { return skillforge::kJoints[j].max_deg * Pi / 180; }
