@@ -7,8 +7,6 @@
 namespace skillforge::kernel {
 namespace {
 
-constexpr double kFieldHalfLength_m = 15, kFieldHalfWidth_m = 10;
-constexpr double kBallRadius_m = 0.042;
 constexpr double kStillBallSpeed_m_s = 0.01;
 
 Vec3 minus(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

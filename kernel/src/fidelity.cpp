@@ -182,7 +182,7 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
       }
     sim.reset(1);
     sim.beamAgent(-5, 0, 0);
-    sim.placeBall({0, 0, 0.042}, {3, 0, 0});
+    sim.placeBall({0, 0, kBallRadius_m}, {3, 0, 0});
     const double kicked_s = sim.perception().time_s;
     std::vector<double> rec_x, sim_x;
     for (std::size_t k = 1; k < t.rows.size(); ++k) {

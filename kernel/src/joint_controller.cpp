@@ -29,7 +29,7 @@ JointVelocities JointController::command(const JointTargets& targets, const Perc
     previous_error_[j] = error;
     const PidGains& g = gains_[j];
     const double speed = feed_forward + g.kp * error + g.ki * integral_[j] + g.kd * derivative;
-    out[j] = std::clamp(speed, -kNaoJointSpeedLimit_rad_s, kNaoJointSpeedLimit_rad_s);
+    out[j] = std::clamp(speed, -kJointSpeedLimit_rad_s, kJointSpeedLimit_rad_s);
   }
   return out;
 }

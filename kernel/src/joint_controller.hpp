@@ -37,6 +37,4 @@ class JointController {
   JointAngles target_deg_{}, previous_target_deg_{}, integral_{}, previous_error_{};
 };
 
-inline constexpr double kNaoJointSpeedLimit_rad_s = 6.1395;
-
 }  // namespace skillforge::kernel

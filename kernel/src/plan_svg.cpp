@@ -1,5 +1,7 @@
 #include "plan_svg.hpp"
 
+#include "skillforge/world.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -64,7 +66,7 @@ std::string renderPlanSvg(const PlanningSpec& spec, const PlanOutcome& o, const 
         << "' fill='#d62728'/>\n";
   }
   out << "<circle cx='" << v.px(spec.ball.x_m) << "' cy='" << v.py(spec.ball.y_m, height) << "' r='"
-      << std::max(3.0, 0.042 * scale) << "' fill='white' stroke='black'/>\n";
+      << std::max(3.0, kBallRadius_m * scale) << "' fill='white' stroke='black'/>\n";
   // The path, and the heading after each action.
   out << "<polyline fill='none' stroke='#ffd92f' stroke-width='2' points='";
   for (const auto& p : o.poses) out << v.px(p.x_m) << ',' << v.py(p.y_m, height) << ' ';

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <skillforge/joints.hpp>
+#include <skillforge/world.hpp>
 
 namespace skillforge::simbody {
 
@@ -44,16 +45,8 @@ std::size_t bodyOfJoint(std::size_t joint);
 
 double naoTotalMass_kg();
 
-// The ball (SimSpark: radius 0.042 m, mass 0.026 kg).
-inline constexpr double kBallRadius_m = 0.042;
-inline constexpr double kBallMass_kg = 0.026;
-
-// SimSpark's hinge motors: speed limit and torque limit.
-inline constexpr double kJointSpeedLimit_rad_s = 6.1395;
+// SimSpark's hinge motors' torque limit (the ball, the field and the joint speed limit are the
+// SDK's: skillforge/world.hpp, skillforge/joints.hpp).
 inline constexpr double kMotorTorqueLimit_Nm = 10.0;
-
-// The field (metres): 30 x 20.
-inline constexpr double kFieldHalfLength_m = 15.0;
-inline constexpr double kFieldHalfWidth_m = 10.0;
 
 }  // namespace skillforge::simbody

@@ -13,6 +13,9 @@ namespace skillforge {
 
 constexpr std::size_t kJointCount = 22;
 
+// SimSpark's hinge speed limit: a joint speed command is clamped to this (351.77 deg/s).
+inline constexpr double kJointSpeedLimit_rad_s = 6.1395;
+
 struct JointInfo {
   std::string_view name;      // SimSpark perceptor name: hj1
   std::string_view alias;     // thesis / FCPortugal name: head1

@@ -13,6 +13,12 @@ namespace skillforge {
 // One agent cycle, as on SimSpark: an agent perceives and acts every 20 ms.
 inline constexpr double kAgentCycle_s = 0.02;
 
+// SimSpark's ball and field.
+inline constexpr double kBallRadius_m = 0.042;
+inline constexpr double kBallMass_kg = 0.026;
+inline constexpr double kFieldHalfLength_m = 15.0;  // the field is 30 x 20 m
+inline constexpr double kFieldHalfWidth_m = 10.0;
+
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 };
