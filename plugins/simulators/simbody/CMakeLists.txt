@@ -3,7 +3,7 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 
 skillforge_add_plugin(simbody KIND simulator
   SOURCES simbody_simulator.cpp nao_model.cpp nao_system.cpp contact_detection.cpp
-          velocity_stepper.cpp compliant_contact.cpp tree_kinematics.cpp
+          velocity_stepper.cpp compliant_contact.cpp foot_pressure.cpp tree_kinematics.cpp
   LIBRARIES ${Simbody_LIBRARIES} Eigen3::Eigen)
 target_include_directories(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${Simbody_INCLUDE_DIR})
 # Debian's Simbody is built without NDEBUG and some of its classes change layout with it: a

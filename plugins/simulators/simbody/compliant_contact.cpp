@@ -1,14 +1,13 @@
 #include "compliant_contact.hpp"
 
+#include "foot_pressure.hpp"
+
 #include <algorithm>
 
 namespace skillforge::simbody {
 using namespace SimTK;
 using SimTK::Vec3;  // not skillforge::Vec3, the SDK's plain struct
 
-namespace {
-const char* const kFootNames[2] = {"lfoot", "rfoot"};
-}
 
 CompliantContact::CompliantContact(NaoSystem& nao, const CompliantContactParams& params)
     : nao_(nao), tracker_(nao.system), contact_(nao.system, tracker_) {
@@ -48,16 +47,13 @@ CompliantContact::CompliantContact(NaoSystem& nao, const CompliantContactParams&
 }
 
 void CompliantContact::finish() {
-  const auto& model = naoBodies();
+  const char* const ankle_roll[2] = {"llj6", "rlj6"};  // what moves each foot
   for (int f = 0; f < 2; ++f)
-    for (std::size_t i = 0; i < model.size(); ++i)
-      if (model[i].name == kFootNames[f]) foot_surface_[f] = tracker_.getContactSurfaceIndex(nao_.bodies[i], 0);
+    foot_surface_[f] = tracker_.getContactSurfaceIndex(nao_.bodies[bodyOfJoint(*jointIndex(ankle_roll[f]))], 0);
 }
 
 void CompliantContact::measureFeet(const State& state, FootPressure& left, FootPressure& right) const {
-  FootPressure* feet[2] = {&left, &right};
-  Vec3 force[2] = {Vec3(0), Vec3(0)}, moment_point[2] = {Vec3(0), Vec3(0)};
-  double normal_sum[2] = {0, 0};
+  FootForceSum feet;
   const ContactSnapshot& contacts = tracker_.getActiveContacts(state);
   for (int k = 0; k < contact_.getNumContactForces(state); ++k) {
     const ContactForce& cf = contact_.getContactForce(state, k);
@@ -65,25 +61,10 @@ void CompliantContact::measureFeet(const State& state, FootPressure& left, FootP
     if (c.isEmpty()) continue;
     for (int f = 0; f < 2; ++f) {
       const double sign = c.getSurface2() == foot_surface_[f] ? 1 : c.getSurface1() == foot_surface_[f] ? -1 : 0;
-      if (sign == 0) continue;
-      const Vec3 on_foot = sign * cf.getForceOnSurface2()[1];
-      force[f] += on_foot;
-      moment_point[f] += cf.getContactPoint() * std::max(0.0, on_foot[2]);
-      normal_sum[f] += std::max(0.0, on_foot[2]);
+      if (sign != 0) feet.add(f, cf.getContactPoint(), sign * cf.getForceOnSurface2()[1]);
     }
   }
-  const auto& model = naoBodies();
-  for (int f = 0; f < 2; ++f) {
-    *feet[f] = FootPressure{};
-    if (normal_sum[f] <= 0) continue;
-    for (std::size_t i = 0; i < model.size(); ++i) {
-      if (model[i].name != kFootNames[f]) continue;
-      const Transform& X = nao_.bodies[i].getBodyTransform(state);
-      feet[f]->in_contact = true;
-      feet[f]->point_m = fromSimTK(~X * (moment_point[f] / normal_sum[f]));
-      feet[f]->force_n = fromSimTK(~X.R() * force[f]);
-    }
-  }
+  feet.write(nao_, state, left, right);
 }
 
 }  // namespace skillforge::simbody

@@ -1,5 +1,7 @@
 #include "velocity_stepper.hpp"
 
+#include "foot_pressure.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -300,31 +302,17 @@ void VelocityStepper::gaussSeidel(int m) {
 }
 
 void VelocityStepper::measureFeet(double h) {
-  FootPressure* feet[2] = {&readings_.left_foot, &readings_.right_foot};
-  Vec3 force[2] = {Vec3(0), Vec3(0)}, moment_point[2] = {Vec3(0), Vec3(0)};
-  double normal_sum[2] = {0, 0};
+  FootForceSum feet;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const Contact& contact = contacts_[c];
-    if (contact.foot < 0) continue;
     const int row = contact_first_row_[c];
-    if (row < 0) continue;
-    const double fn = lambda_[row] / h;
-    if (fn <= 0) continue;
+    if (contact.foot < 0 || row < 0 || lambda_[row] <= 0) continue;
     Vec3 t1, t2;
     tangents(contact.normal, t1, t2);
-    force[contact.foot] += (contact.normal * lambda_[row] + t1 * lambda_[row + 1] + t2 * lambda_[row + 2]) / h;
-    moment_point[contact.foot] += contact.point_m * fn;
-    normal_sum[contact.foot] += fn;
+    feet.add(contact.foot, contact.point_m,
+             (contact.normal * lambda_[row] + t1 * lambda_[row + 1] + t2 * lambda_[row + 2]) / h);
   }
-  const std::size_t foot_body[2] = {bodyOfJoint(*jointIndex("llj6")), bodyOfJoint(*jointIndex("rlj6"))};
-  for (int f = 0; f < 2; ++f) {
-    *feet[f] = FootPressure{};
-    if (normal_sum[f] <= 0) continue;
-    const Transform& X = nao_.bodies[foot_body[f]].getBodyTransform(state_);
-    feet[f]->in_contact = true;
-    feet[f]->point_m = fromSimTK(~X * (moment_point[f] / normal_sum[f]));
-    feet[f]->force_n = fromSimTK(~X.R() * force[f]);
-  }
+  feet.write(nao_, state_, readings_.left_foot, readings_.right_foot);
 }
 
 }  // namespace skillforge::simbody
