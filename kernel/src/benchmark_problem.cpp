@@ -115,7 +115,7 @@ double BenchmarkProblem::observe(const ParameterVector& x, std::uint64_t noise_s
                                  std::uint64_t evaluation_id) const {
   const double f = value(x);
   if (noise_sigma_ == 0) return f;
-  Random noise(noise_seed ^ (0x9E3779B97F4A7C15ULL * (evaluation_id + 1)));
+  Random noise(noise_seed ^ (kSplitMix64Increment * (evaluation_id + 1)));
   return f + noise.normal(0, noise_sigma_);
 }
 

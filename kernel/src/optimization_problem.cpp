@@ -5,6 +5,7 @@
 #include <map>
 
 #include "skillforge/error.hpp"
+#include "skillforge/random.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -28,10 +29,7 @@ class BenchmarkWorker final : public Worker {
 
 // Experiment k's noise seed from the run's and the work item's.
 std::uint64_t itemSeed(std::uint64_t run_seed, std::uint64_t item) {
-  std::uint64_t z = run_seed ^ (0x9E3779B97F4A7C15ULL * (item + 1));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitMix64(run_seed ^ (kSplitMix64Increment * (item + 1)));
 }
 
 std::vector<std::pair<std::string, double>> flatten(const ExperimentData& d) {

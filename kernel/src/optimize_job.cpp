@@ -10,6 +10,7 @@
 #include "progress.hpp"
 #include "run_recorder.hpp"
 #include "thesis_config.hpp"
+#include "skillforge/random.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;
@@ -17,10 +18,7 @@ namespace {
 
 // Independent streams for the optimizer and the evaluation noise, from one run seed.
 std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitMix64(seed + kSplitMix64Increment * (stream + 1));
 }
 
 constexpr std::uint64_t kDefaultEvaluations = 1000;  // when a config gives no budget at all

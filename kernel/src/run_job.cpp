@@ -1,6 +1,7 @@
 #include "run_job.hpp"
 
 #include "config_file.hpp"
+#include "skillforge/random.hpp"
 
 namespace skillforge::kernel {
 
@@ -16,10 +17,7 @@ SettingsSchema RunJob::schema() {
 }
 
 std::uint64_t RunJob::experimentSeed(std::uint64_t run_seed, std::uint64_t k) {
-  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ULL + k + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitMix64(run_seed * kSplitMix64Increment + k + 1);
 }
 
 RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registry,

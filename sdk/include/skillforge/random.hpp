@@ -8,15 +8,21 @@
 
 namespace skillforge {
 
+// SplitMix64's increment and output function: nearby inputs give unrelated outputs, which is
+// what deriving independent seeds from one needs.
+inline constexpr std::uint64_t kSplitMix64Increment = 0x9E3779B97F4A7C15ULL;
+inline std::uint64_t splitMix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 class Random {
  public:
   explicit Random(std::uint64_t seed) {
     for (auto& word : state_) {
-      seed += 0x9E3779B97F4A7C15ULL;
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-      word = z ^ (z >> 31);
+      seed += kSplitMix64Increment;
+      word = splitMix64(seed);
     }
   }
 
