@@ -12,6 +12,7 @@ add_library(skillforge_kernel STATIC
   src/behaviour_file.cpp
   src/benchmark_problem.cpp
   src/config_file.cpp
+  src/csv.cpp
   src/elf_symbols.cpp
   src/experiment.cpp
   src/fidelity.cpp

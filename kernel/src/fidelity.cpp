@@ -4,8 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "csv.hpp"
 #include "skillforge/error.hpp"
 #include "svg_chart.hpp"
 
@@ -34,10 +34,7 @@ Table readTable(const fs::path& file) {
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) fields.push_back(field);
+    const std::vector<std::string> fields = csvSplit(line);
     if (t.header.empty()) {
       t.header = fields;
       continue;
