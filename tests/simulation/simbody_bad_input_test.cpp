@@ -40,8 +40,7 @@ TEST(SimbodyBadInput, ABeamOutsideTheFieldNamesTheLine) {
 
 TEST(SimbodyBadInput, ABeamOutsideTheFieldAtRunTimeFailsTheCallClearly) {
   Experiments e;
-  e.run(experimentConfig("stand.xml", "waitAfter = 0.0;"));
-  const auto sim = e.job->setup().makeSimulator(1);
+  const auto sim = e.load(experimentConfig("stand.xml", "waitAfter = 0.0;")).makeSimulator(1);
   try {
     sim->beamAgent(0, 11, 0);
     FAIL() << "no error";
@@ -52,8 +51,7 @@ TEST(SimbodyBadInput, ABeamOutsideTheFieldAtRunTimeFailsTheCallClearly) {
 
 TEST(SimbodyBadInput, ANonFiniteCommandFailsTheExperimentNotTheProcess) {
   Experiments e;
-  e.run(experimentConfig("stand.xml", "waitAfter = 0.0;"));
-  const auto sim = e.job->setup().makeSimulator(1);
+  const auto sim = e.load(experimentConfig("stand.xml", "waitAfter = 0.0;")).makeSimulator(1);
   JointVelocities command{};
   command[3] = std::numeric_limits<double>::quiet_NaN();
   try {
@@ -69,8 +67,7 @@ TEST(SimbodyBadInput, ANonFiniteCommandFailsTheExperimentNotTheProcess) {
 TEST(SimbodyBadInput, AnExplodingSimulationEndsTheExperimentAsFailedWithAReason) {
   // A ball thrown at 10 km/s: the world cannot stay sane, and the experiment says so.
   Experiments e;
-  e.run(experimentConfig("stand.xml", "waitAfter = 0.0;"));
-  const auto sim = e.job->setup().makeSimulator(1);
+  const auto sim = e.load(experimentConfig("stand.xml", "waitAfter = 0.0;")).makeSimulator(1);
   sim->reset(1);
   sim->placeBall({0.3, 0, 0.3}, {-10000, 0, 0});
   try {

@@ -28,8 +28,7 @@ TEST(SimbodyDeterminism, TheSameSeedGivesBitIdenticalData) {
 
 TEST(SimbodyDeterminism, InstancesOnTwoThreadsMatchSerialRuns) {
   Experiments e;
-  e.run(kNoisyKick, 3);
-  const kernel::ExperimentSetup& setup = e.job->setup();
+  const kernel::ExperimentSetup& setup = e.load(kNoisyKick, 3);
   const ParameterVector values = initialPoint(setup.behaviour().parameters());
 
   std::vector<kernel::ExperimentData> serial;

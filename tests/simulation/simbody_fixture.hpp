@@ -27,14 +27,20 @@ struct Experiments {
   kernel::PluginRegistry registry{{std::filesystem::path(kPluginDir)}};
   std::unique_ptr<kernel::RunJob> job;
 
-  std::vector<kernel::ExperimentData> run(const std::string& config_text, std::uint64_t seed = 1) {
+  // The config's experiment, ready to run (or to make simulators from).
+  const kernel::ExperimentSetup& load(const std::string& config_text, std::uint64_t seed = 1) {
     static int counter = 0;  // the test's folder is kept: it may hold the behaviour file
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const auto dir = std::filesystem::path(kTestTempDir) / (std::string(info->test_suite_name()) + "." + info->name());
     std::filesystem::create_directories(dir);
     const std::string file = writeConfig(dir, "experiment" + std::to_string(counter++) + ".cfg", config_text);
     job = std::make_unique<kernel::RunJob>(file, registry, seed);
-    return job->run();
+    return job->setup();
+  }
+  std::vector<kernel::ExperimentData> run(const std::string& config_text, std::uint64_t seed = 1,
+                                          const kernel::CycleObserver& observer = {}) {
+    load(config_text, seed);
+    return job->run(observer);
   }
   kernel::ExperimentData runOne(const std::string& config_text) {
     auto all = run(config_text);

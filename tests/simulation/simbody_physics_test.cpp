@@ -31,15 +31,11 @@ TEST(SimbodyPhysics, StandingPoseHoldsInCompliantMode) {
 TEST(SimbodyPhysics, FeetCarryTheWholeModelsWeight) {
   // Standing still, the feet carry m g: this weighs the model the simulator really built.
   Experiments e;
-  const std::string file = writeConfig(testDir(), "stand.cfg",
-                                       experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 2.0; endWhenStill = false;"));
-  kernel::RunJob job(file, e.registry, 1);
   double last_total = 0;
-  const auto simulator = job.setup().makeSimulator(1);
-  job.setup().run(*simulator, initialPoint(job.setup().behaviour().parameters()), 1,
-                  [&](const Perception& p, const GroundTruth&, const JointVelocities&) {
-                    last_total = p.left_foot.force_n.z + p.right_foot.force_n.z;
-                  });
+  e.run(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 2.0; endWhenStill = false;"), 1,
+        [&](const Perception& p, const GroundTruth&, const JointVelocities&) {
+          last_total = p.left_foot.force_n.z + p.right_foot.force_n.z;
+        });
   EXPECT_NEAR(last_total / 9.81, kNaoMass_kg, 0.01 * kNaoMass_kg);
 }
 
@@ -99,10 +95,7 @@ TEST(SimbodyPhysics, ABehaviourThatThrowsTheRobotOverIsDetectedAsFallen) {
 TEST(SimbodyPhysics, AKickedBallRollsAndStops) {
   // SimSpark's ball sent at 3 m/s stops after about 2 m (simspark-captures/ball_roll.csv).
   Experiments e;
-  const std::string file = writeConfig(testDir(), "roll.cfg",
-                                       experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;"));
-  kernel::RunJob job(file, e.registry, 1);
-  const auto sim = job.setup().makeSimulator(1);
+  const auto sim = e.load(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;")).makeSimulator(1);
   sim->reset(1);
   sim->beamAgent(-5, 0, 0);
   sim->placeBall({0, 0, 0.042}, {3, 0, 0});
