@@ -100,9 +100,10 @@ bool PlanningProblem::allowed(const State& s, std::size_t action) const {
     if (s.last_action < 0) return false;  // it must follow one of them, and nothing came before
     if (std::find(a.previous.begin(), a.previous.end(), std::size_t(s.last_action)) == a.previous.end()) return false;
   }
+  if (a.preconditions.empty()) return true;
+  const double bearing = ballBearing(s);
+  const double to_ball = distance(s.agent.x_m, s.agent.y_m, s.ball.x_m, s.ball.y_m);
   for (Precondition p : a.preconditions) {
-    const double bearing = ballBearing(s);
-    const double to_ball = distance(s.agent.x_m, s.agent.y_m, s.ball.x_m, s.ball.y_m);
     if (p == Precondition::HasTheBall && !(to_ball <= kHasBallDistance_m && bearing <= kHasBallBearing_deg)) return false;
     if (p == Precondition::AlignedWBall && !(bearing <= kAlignedBearing_deg)) return false;
   }
@@ -110,11 +111,11 @@ bool PlanningProblem::allowed(const State& s, std::size_t action) const {
 }
 
 void PlanningProblem::successors(StateId id, std::vector<Successor>& out) {
+  const State s = states_[id];  // a copy: push_back below may move the vector
+  const double c = std::cos(s.agent.theta_deg * kPi / 180), sn = std::sin(s.agent.theta_deg * kPi / 180);
   for (std::size_t k = 0; k < domain_.actions.size(); ++k) {
-    const State s = states_[id];  // a copy: push_back below may move the vector
     if (!allowed(s, k)) continue;
     const PlanAction& a = domain_.actions[k];
-    const double c = std::cos(s.agent.theta_deg * kPi / 180), sn = std::sin(s.agent.theta_deg * kPi / 180);
     State next = s;
     next.agent.x_m += a.dx_m * c - a.dy_m * sn;
     next.agent.y_m += a.dx_m * sn + a.dy_m * c;
