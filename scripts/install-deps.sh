@@ -9,6 +9,9 @@ packages=(
   libconfig++-dev liblua5.4-dev libtinyxml2-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # Optional for a build, installed so tests and benchmarks cover them: the pagmo2 bridge
+  # plugin and its test, and the peers of bench/optimizers (pagmo2 and NLopt).
+  libpagmo-dev libnlopt-cxx-dev
 )
 
 sudo_cmd=()

@@ -58,6 +58,12 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
                  skillforge_search_astar skillforge_search_greedy
                  ${fixture_targets})
+if(TARGET skillforge_optimizer_pagmo)
+  target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_HAVE_PAGMO_PLUGIN)
+  add_dependencies(skillforge_tests skillforge_optimizer_pagmo)
+else()
+  message(STATUS "SkillForge: the pagmo bridge's tests are skipped (pagmo2 is not installed)")
+endif()
 gtest_discover_tests(skillforge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_subdirectory(simbody_internal)

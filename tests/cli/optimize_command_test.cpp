@@ -96,3 +96,26 @@ TEST_F(OptimizeCommand, TheReadmesMainJobImprovesTheSideKick) {
   EXPECT_EQ(summary["best_behaviour"]["fell_fraction"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir / "main" / "best.xml"));
 }
+
+#ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN
+// A third-party library wrapped as a plugin: pagmo2's CMA-ES optimizes through the kernel, with
+// parallel workers, and a seed repeats it.
+TEST(OptimizeWithPagmo, CmaesThroughTheKernelFindsTheSphereOptimum) {
+  const fs::path dir = testDir();
+  const std::string config = writeConfig(dir, "pagmo.cfg",
+                                         "name = \"sphere-pagmo\";\nseed = 2;\n"
+                                         "problem = { function = \"sphere\"; dimension = 8; shift = true; };\n"
+                                         "algorithm = { name = \"pagmo\"; pagmoAlgorithm = \"cmaes\"; };\n"
+                                         "executor = { name = \"threads\"; threads = 2; };\n"
+                                         "budget = { evaluations = 1200; };\n");
+  const auto a = runSkillforge("optimize " + config + " --out " + (dir / "a").string());
+  const auto b = runSkillforge("optimize " + config + " --out " + (dir / "b").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto summary = nlohmann::json::parse(readFile(dir / "a" / "summary.json"));
+  EXPECT_EQ(summary.at("evaluations"), 1200);
+  EXPECT_LT(summary.at("initial_fitness").get<double>(), -1.0);
+  EXPECT_GT(summary.at("best").at("fitness").get<double>(), -1e-4);
+  EXPECT_EQ(readFile(dir / "a" / "log.csv"), readFile(dir / "b" / "log.csv"));
+}
+#endif

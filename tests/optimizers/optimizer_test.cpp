@@ -13,6 +13,7 @@ struct Case {
   std::string name, settings;
   std::size_t budget;
   double reach;  // the sphere's best fitness must beat this (the start is -160)
+  std::string variant = {};  // names the test when one plugin has several algorithms
 };
 
 class EveryOptimizer : public ::testing::TestWithParam<Case> {};
@@ -60,15 +61,59 @@ TEST_P(EveryOptimizer, SurvivesFailedEvaluations) {
   EXPECT_GT(best, -16.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Plugins, EveryOptimizer,
-    ::testing::Values(Case{"hc", "minChange = -1.0; maxChange = 1.0;", 2000, -1e-6},
-                      Case{"hcr", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
-                      Case{"tabu", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
-                      Case{"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0},
-                      Case{"ga", "minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0},
-                      Case{"cmaes", "minChange = -1.0; maxChange = 1.0;", 3000, -1e-8}),
-    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+std::vector<Case> everyOptimizer() {
+  std::vector<Case> cases = {
+      {"hc", "minChange = -1.0; maxChange = 1.0;", 2000, -1e-6},
+      {"hcr", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
+      {"tabu", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
+      {"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0},
+      {"ga", "minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0},
+      {"cmaes", "minChange = -1.0; maxChange = 1.0;", 3000, -1e-8},
+  };
+#ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN  // the pagmo2 bridge, built where pagmo2 is installed
+  struct PagmoCase {
+    std::string algorithm;
+    std::size_t budget;
+    double reach;
+  };
+  const std::vector<PagmoCase> pagmo = {
+      {"cmaes", 3000, -1e-5}, {"de", 3000, -1.0}, {"pso", 3000, -1.0}, {"sga", 3000, -20.0},
+      {"sa_corana", 3000, -5.0}, {"xnes", 3000, -0.1},
+  };
+  for (const auto& [algorithm, budget, reach] : pagmo)
+    cases.push_back({"pagmo", "pagmoAlgorithm = \"" + algorithm + "\";", budget, reach, algorithm});
+#endif
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Plugins, EveryOptimizer, ::testing::ValuesIn(everyOptimizer()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name + (info.param.variant.empty() ? "" : "_" + info.param.variant);
+                         });
+
+#ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN
+TEST(PagmoBridge, RejectsAnUnknownAlgorithmNamingTheAvailableOnes) {
+  try {
+    OptimizerRun("pagmo", box(2, 0), "pagmoAlgorithm = \"cmaez\";");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("optimizer.cfg:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown pagmoAlgorithm 'cmaez'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cmaes, xnes, de"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PagmoBridge, RejectsAPopulationTooSmallForTheAlgorithm) {
+  EXPECT_THROW(OptimizerRun("pagmo", box(2, 0), "pagmoAlgorithm = \"de\"; popSize = 3;"), InputError);
+}
+
+TEST(PagmoBridge, CanBeDroppedMidRunWhilePagmoWaitsForAFitness) {
+  OptimizerRun run("pagmo", box(4, 1.0), "pagmoAlgorithm = \"pso\";");
+  run.optimizer->ask();  // pagmo's thread now waits for this point's fitness
+  run.optimizer.reset();  // must return: the wait is cancelled and pagmo's thread joined
+  SUCCEED();
+}
+#endif
 
 TEST(GeneticAlgorithm, ElitismKeepsTheBest) {
   OptimizerRun run("ga", box(6, 4.0), "popSize = 10; nElite = 1; minChange = -1.0; maxChange = 1.0;");

@@ -1,0 +1,10 @@
+# Optional: built only where pagmo2 is installed (Debian: libpagmo-dev).
+find_package(Pagmo CONFIG QUIET)
+if(NOT Pagmo_FOUND)
+  message(STATUS "SkillForge: pagmo2 not found (apt install libpagmo-dev): the 'pagmo' optimizer plugin is not built")
+  return()
+endif()
+find_package(Threads REQUIRED)
+skillforge_add_plugin(pagmo KIND optimizer SOURCES pagmo_bridge.cpp pagmo_algorithms.cpp
+                      LIBRARIES Pagmo::pagmo Threads::Threads)
+set(SKILLFORGE_HAVE_PAGMO_PLUGIN TRUE PARENT_SCOPE)

@@ -1,0 +1,215 @@
+// pagmo2's algorithms as a SkillForge optimizer. pagmo drives its own loop (evolve() calls the
+// problem's fitness when it wants a value); SkillForge's kernel asks and tells. The bridge runs
+// evolve() on a thread of its own whose fitness call hands the point to ask() and waits for
+// tell(): the two threads take strict turns, so a run is as deterministic as pagmo itself.
+//
+// pagmo minimizes and SkillForge maximizes, so pagmo sees -fitness; a failed experiment
+// (-infinity) is the worst finite value, which every pagmo algorithm can rank. When an algorithm
+// stops by its own criteria (CMA-ES converged, simulated annealing's schedule spent), the bridge
+// restarts it on a fresh random population that keeps the best point found so far.
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include <skillforge/skillforge.hpp>
+
+#include "pagmo_algorithms.hpp"
+
+namespace {
+using namespace skillforge;
+using namespace skillforge::optimizers;
+
+constexpr double kFailedForPagmo = 1e300;
+
+// Thrown inside pagmo's evolve() to unwind it when the kernel is finished with the optimizer.
+struct Cancelled {};
+
+// The hand-over between pagmo's thread and the kernel's.
+class Turns {
+ public:
+  // pagmo's thread: offer x, wait for its fitness.
+  double evaluate(const ParameterVector& x) {
+    std::unique_lock lock(mutex_);
+    if (cancelled_) throw Cancelled{};
+    request_ = x;
+    has_request_ = true;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return has_answer_ || cancelled_; });
+    if (cancelled_) throw Cancelled{};
+    has_answer_ = false;
+    ++evaluations_;
+    return answer_;
+  }
+  // pagmo's thread, on its way out.
+  void finish(std::exception_ptr error) {
+    std::lock_guard lock(mutex_);
+    error_ = error;
+    finished_ = true;
+    changed_.notify_all();
+  }
+
+  // The kernel's thread: wait until pagmo wants a point, or has stopped. Rethrows pagmo's error.
+  // Returns false when pagmo has nothing more to evaluate.
+  bool awaitRequest() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return has_request_ || finished_; });
+    if (error_) std::rethrow_exception(error_);
+    return has_request_;
+  }
+  const ParameterVector& request() const { return request_; }
+  void answer(double pagmo_fitness) {
+    std::lock_guard lock(mutex_);
+    has_request_ = false;
+    answer_ = pagmo_fitness;
+    has_answer_ = true;
+    changed_.notify_all();
+  }
+  void cancel() {
+    std::lock_guard lock(mutex_);
+    cancelled_ = true;
+    changed_.notify_all();
+  }
+  std::size_t evaluations() const {
+    std::lock_guard lock(mutex_);
+    return evaluations_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  ParameterVector request_;
+  double answer_ = 0;
+  bool has_request_ = false, has_answer_ = false, cancelled_ = false, finished_ = false;
+  std::exception_ptr error_;
+  std::size_t evaluations_ = 0;
+};
+
+// pagmo's user-defined problem: every fitness call goes to the kernel through Turns.
+struct BridgedProblem {
+  Turns* turns = nullptr;
+  pagmo::vector_double lower, upper;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {turns->evaluate(x)}; }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lower, upper}; }
+  std::string get_name() const { return "SkillForge problem"; }
+};
+
+class PagmoBridge final : public Optimizer {
+ public:
+  static SettingsSchema schema() {
+    std::string names;
+    for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : " | ") + a.name;
+    return {
+        {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + names},
+        {"popSize", Value(0), "population size (0: the algorithm's default; 4 + 3 ln n for cmaes and xnes)", 0, 100000},
+    };
+  }
+
+  explicit PagmoBridge(const OptimizerContext& c) : space_(c.space), seed_(c.seed) {
+    if (space_.empty()) throw InputError("pagmo needs at least one parameter to optimize");
+    const Value& algorithm = c.settings.at("pagmoAlgorithm");
+    info_ = findPagmoAlgorithm(algorithm.asString());
+    if (info_ == nullptr)
+      throw InputError(algorithm.where.describe() + ": unknown pagmoAlgorithm '" + algorithm.asString() +
+                       "' (available: " + algorithmNames() + ")");
+    const Value& pop = c.settings.at("popSize");
+    population_ = static_cast<unsigned>(pop.asInt());
+    if (population_ == 0)
+      population_ = info_->default_population != 0
+                        ? info_->default_population
+                        : 4u + static_cast<unsigned>(std::floor(3 * std::log(static_cast<double>(space_.size()))));
+    if (population_ < info_->min_population)
+      throw InputError(pop.where.describe() + ": pagmo's " + info_->name + " needs popSize >= " +
+                       std::to_string(info_->min_population) + ", not " + std::to_string(population_));
+  }
+
+  ~PagmoBridge() override {
+    turns_.cancel();
+    if (worker_.joinable()) worker_.join();
+  }
+
+  std::vector<ParameterVector> ask() override {
+    if (!worker_.joinable()) worker_ = std::thread([this] { runPagmo(); });
+    if (!turns_.awaitRequest()) throw RuntimeError("pagmo's " + info_->name + " stopped and cannot restart");
+    return {clampToBounds(space_, turns_.request())};
+  }
+
+  void tell(const std::vector<ParameterVector>&, const std::vector<double>& fitness) override {
+    const double f = fitness[0];
+    turns_.answer(std::isfinite(f) ? -f : kFailedForPagmo);
+  }
+
+  bool done() const override { return worker_.joinable() && !turns_.awaitRequest(); }
+
+  std::string status() const override {
+    std::lock_guard lock(status_mutex_);
+    return "pagmo=" + info_->name + " restarts=" + std::to_string(restarts_);
+  }
+
+ private:
+  static std::string algorithmNames() {
+    std::string names;
+    for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : ", ") + a.name;
+    return names;
+  }
+
+  // pagmo's seeds are 32-bit; each restart gets its own, all derived from the run's seed.
+  unsigned pagmoSeed(std::uint64_t k) const {
+    return static_cast<unsigned>(splitMix64(seed_ + kSplitMix64Increment * (k + 1)) >> 32);
+  }
+
+  // On pagmo's thread.
+  void runPagmo() {
+    try {
+      BridgedProblem udp{&turns_, {}, {}};
+      for (const auto& p : space_) {
+        udp.lower.push_back(p.lower);
+        udp.upper.push_back(p.upper);
+      }
+      const pagmo::problem problem(udp);
+      pagmo::population pop(problem, 0u, pagmoSeed(0));
+      pop.push_back(initialPoint(space_));  // the behaviour as given is the first point tried
+      while (pop.size() < population_) pop.push_back(pop.random_decision_vector());
+      for (std::uint64_t run = 0;; ++run) {
+        const std::size_t before = turns_.evaluations();
+        pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1)).evolve(pop);
+        if (turns_.evaluations() == before && run > 0) break;  // a fresh population made no progress either
+        // Converged or its schedule spent: restart around nothing but the best point found.
+        pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
+        fresh.push_back(pop.champion_x(), pop.champion_f());
+        while (fresh.size() < population_) fresh.push_back(fresh.random_decision_vector());
+        pop = std::move(fresh);
+        std::lock_guard lock(status_mutex_);
+        ++restarts_;
+      }
+      turns_.finish(nullptr);
+    } catch (const Cancelled&) {
+      turns_.finish(nullptr);
+    } catch (const std::invalid_argument& e) {
+      turns_.finish(std::make_exception_ptr(InputError("pagmo's " + info_->name + ": " + e.what())));
+    } catch (...) {
+      turns_.finish(std::current_exception());
+    }
+  }
+
+  SearchSpace space_;
+  std::uint64_t seed_;
+  const PagmoAlgorithmInfo* info_ = nullptr;
+  unsigned population_ = 0;
+  mutable Turns turns_;
+  std::thread worker_;
+  mutable std::mutex status_mutex_;
+  int restarts_ = 0;
+};
+
+}  // namespace
+
+SKILLFORGE_OPTIMIZER_PLUGIN(PagmoBridge, "pagmo", "1.0.0",
+                            "pagmo2's algorithms (cmaes, de, pso, sga, sa_corana, ...) through ask/tell")
