@@ -69,6 +69,11 @@ std::vector<Case> everyOptimizer() {
       {"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0},
       {"ga", "minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0},
       {"cmaes", "minChange = -1.0; maxChange = 1.0;", 3000, -1e-8},
+      // The 1/5th success rule closes in on the optimum where fixed ranges only hop around it.
+      {"hcr", "minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6, "adaptive"},
+      {"tabu", "minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6, "adaptive"},
+      {"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995; stepAdaptation = true;", 3000, -1e-3,
+       "adaptive"},
   };
 #ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN  // the pagmo2 bridge, built where pagmo2 is installed
   struct PagmoCase {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <skillforge/skillforge.hpp>
@@ -35,10 +36,31 @@ struct ChangeRanges {
   double scale(const ParameterSpec& p) const { return 0.5 * (upper(p) - lower(p)); }
 };
 
+// Optional, beyond the thesis: the 1/5th success rule (Rechenberg) on the change ranges. After
+// an improving move they grow by e^(1/3), after any other move they shrink by e^(-1/12): they
+// stay put when one move in five improves, grow where the landscape is wide open and shrink as
+// the search closes in, where fixed ranges can only hop around the optimum.
+struct StepAdaptation {
+  bool enabled = false;
+  double factor = 1.0;  // multiplies the change ranges
+
+  static SettingsSchema schema() {
+    return {{"stepAdaptation", Value(false),
+             "adapt the change ranges by the 1/5th success rule (false: the thesis's fixed ranges)"}};
+  }
+  static StepAdaptation from(const Settings& s) { return {s.flag("stepAdaptation")}; }
+
+  void record(bool improved) {
+    if (!enabled) return;
+    factor *= std::exp(improved ? 1.0 / 3.0 : -1.0 / 12.0);
+    factor = std::clamp(factor, 1e-9, 10.0);
+  }
+};
+
 inline ParameterVector neighbour(const SearchSpace& space, const ParameterVector& x, const ChangeRanges& r,
-                                 Random& random) {
+                                 Random& random, double factor = 1.0) {
   ParameterVector y = x;
-  for (std::size_t i = 0; i < y.size(); ++i) y[i] += random.uniform(r.lower(space[i]), r.upper(space[i]));
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += factor * random.uniform(r.lower(space[i]), r.upper(space[i]));
   return clampToBounds(space, y);
 }
 

@@ -10,11 +10,11 @@ using namespace skillforge::optimizers;
 class HillClimbingRandom final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() +
+    return ChangeRanges::schema() + StepAdaptation::schema() +
            SettingsSchema{{"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000}};
   }
   explicit HillClimbingRandom(const OptimizerContext& c)
-      : space_(c.space), ranges_(ChangeRanges::from(c.settings)),
+      : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
         batch_(static_cast<std::size_t>(c.settings.integer("batch"))), random_(c.seed) {
     requireParameters(space_, "hcr");
     current_.x = initialPoint(space_);
@@ -23,21 +23,26 @@ class HillClimbingRandom final : public Optimizer {
   std::vector<ParameterVector> ask() override {
     if (!started_) return {current_.x};
     std::vector<ParameterVector> batch;
-    for (std::size_t k = 0; k < batch_; ++k) batch.push_back(neighbour(space_, current_.x, ranges_, random_));
+    for (std::size_t k = 0; k < batch_; ++k) batch.push_back(neighbour(space_, current_.x, ranges_, random_, adaptation_.factor));
     return batch;
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
     const std::size_t b = bestIndex(fitness);
-    if (!started_ || fitness[b] > current_.fitness) current_ = {candidates[b], fitness[b]};
+    const bool improved = fitness[b] > current_.fitness;
+    if (!started_ || improved) current_ = {candidates[b], fitness[b]};
+    if (started_) adaptation_.record(improved);
     started_ = true;
   }
 
-  std::string status() const override { return "current=" + describe(current_.fitness); }
+  std::string status() const override {
+    return "current=" + describe(current_.fitness) + (adaptation_.enabled ? " step=" + describe(adaptation_.factor) : "");
+  }
 
  private:
   SearchSpace space_;
   ChangeRanges ranges_;
+  StepAdaptation adaptation_;
   std::size_t batch_;
   Random random_;
   Scored current_;

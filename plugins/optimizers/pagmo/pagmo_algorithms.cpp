@@ -1,5 +1,6 @@
 #include "pagmo_algorithms.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <pagmo/algorithms/bee_colony.hpp>
@@ -46,7 +47,8 @@ const PagmoAlgorithmInfo* findPagmoAlgorithm(const std::string& name) {
   return nullptr;
 }
 
-pagmo::algorithm makePagmoAlgorithm(const std::string& name, unsigned seed) {
+pagmo::algorithm makePagmoAlgorithm(const std::string& name, unsigned seed, std::size_t dimension,
+                                    std::size_t annealing_evaluations) {
   // force_bounds: CMA-ES and xNES would otherwise sample outside the bounds, which the kernel refuses.
   if (name == "cmaes") return pagmo::algorithm(pagmo::cmaes(kEndless, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, false, true, seed));
   if (name == "xnes") return pagmo::algorithm(pagmo::xnes(kEndless, -1, -1, -1, -1, 1e-6, 1e-6, false, true, seed));
@@ -56,7 +58,13 @@ pagmo::algorithm makePagmoAlgorithm(const std::string& name, unsigned seed) {
     return pagmo::algorithm(pagmo::de1220(kEndless, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-6, 1e-6, false, seed));
   if (name == "pso") return pagmo::algorithm(pagmo::pso(kEndless, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed));
   if (name == "sga") return pagmo::algorithm(pagmo::sga(kEndless, .90, 1., 0.02, 1., 2u, "exponential", "polynomial", "tournament", seed));
-  if (name == "sa_corana") return pagmo::algorithm(pagmo::simulated_annealing(10., .1, 10u, 1u, 20u, 1., seed));
+  if (name == "sa_corana") {
+    constexpr unsigned kTemperatureSteps = 10;  // pagmo's n_T_adj
+    const std::size_t per_bin = kTemperatureSteps * std::max<std::size_t>(dimension, 1);
+    const unsigned bin_size =
+        annealing_evaluations == 0 ? 20u : static_cast<unsigned>(std::max<std::size_t>(1, annealing_evaluations / per_bin));
+    return pagmo::algorithm(pagmo::simulated_annealing(10., .1, kTemperatureSteps, 1u, bin_size, 1., seed));
+  }
   if (name == "gwo") return pagmo::algorithm(pagmo::gwo(kEndless, seed));
   if (name == "bee_colony") return pagmo::algorithm(pagmo::bee_colony(kEndless, 20u, seed));
   if (name == "ihs") return pagmo::algorithm(pagmo::ihs(kEndless, 0.85, 0.35, 0.99, 1e-5, 1., seed));

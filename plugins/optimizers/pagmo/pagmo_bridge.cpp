@@ -109,6 +109,8 @@ class PagmoBridge final : public Optimizer {
     return {
         {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + names},
         {"popSize", Value(0), "population size (0: the algorithm's default; 4 + 3 ln n for cmaes and xnes)", 0, 100000},
+        {"annealingEvaluations", Value(0),
+         "sa_corana: evaluations one annealing schedule spends (0: pagmo's default, 200 x parameters)", 0, 1e12},
     };
   }
 
@@ -119,6 +121,7 @@ class PagmoBridge final : public Optimizer {
     if (info_ == nullptr)
       throw InputError(algorithm.where.describe() + ": unknown pagmoAlgorithm '" + algorithm.asString() +
                        "' (available: " + algorithmNames() + ")");
+    annealing_evaluations_ = static_cast<std::size_t>(c.settings.integer("annealingEvaluations"));
     const Value& pop = c.settings.at("popSize");
     population_ = static_cast<unsigned>(pop.asInt());
     if (population_ == 0)
@@ -179,7 +182,8 @@ class PagmoBridge final : public Optimizer {
       while (pop.size() < population_) pop.push_back(pop.random_decision_vector());
       for (std::uint64_t run = 0;; ++run) {
         const std::size_t before = turns_.evaluations();
-        pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1)).evolve(pop);
+        pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1), space_.size(), annealing_evaluations_)
+                  .evolve(pop);
         if (turns_.evaluations() == before && run > 0) break;  // a fresh population made no progress either
         // Converged or its schedule spent: restart around nothing but the best point found.
         pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
@@ -203,6 +207,7 @@ class PagmoBridge final : public Optimizer {
   std::uint64_t seed_;
   const PagmoAlgorithmInfo* info_ = nullptr;
   unsigned population_ = 0;
+  std::size_t annealing_evaluations_ = 0;
   mutable Turns turns_;
   std::thread worker_;
   mutable std::mutex status_mutex_;

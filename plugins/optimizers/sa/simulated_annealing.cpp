@@ -14,14 +14,15 @@ using namespace skillforge::optimizers;
 class SimulatedAnnealing final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + SettingsSchema{
+    return ChangeRanges::schema() + StepAdaptation::schema() + SettingsSchema{
         {"temperature", Value(1.0), "initial temperature, in fitness units", 1e-300, 1e300},
         {"cool", Value(0.99), "temperature factor after each evaluation", 1e-9, 1},
         {"saRestart", Value(100), "iterations without a new best before restarting from the best", 1, 100000000},
     };
   }
   explicit SimulatedAnnealing(const OptimizerContext& c)
-      : space_(c.space), ranges_(ChangeRanges::from(c.settings)), temperature_(c.settings.real("temperature")),
+      : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
+        temperature_(c.settings.real("temperature")),
         cool_(c.settings.real("cool")), restart_after_(static_cast<int>(c.settings.integer("saRestart"))),
         random_(c.seed) {
     requireParameters(space_, "sa");
@@ -30,7 +31,7 @@ class SimulatedAnnealing final : public Optimizer {
 
   std::vector<ParameterVector> ask() override {
     if (!started_) return {current_.x};
-    return {neighbour(space_, current_.x, ranges_, random_)};
+    return {neighbour(space_, current_.x, ranges_, random_, adaptation_.factor)};
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
@@ -43,6 +44,7 @@ class SimulatedAnnealing final : public Optimizer {
     const double change = f - current_.fitness;
     const bool accept = change > 0 || std::isinf(current_.fitness) ||
                         (std::isfinite(change) && random_.uniform() < std::exp(change / temperature_));
+    adaptation_.record(change > 0);
     if (accept) current_ = {candidates[0], f};
     if (f > best_.fitness) {
       best_ = {candidates[0], f};
@@ -57,12 +59,13 @@ class SimulatedAnnealing final : public Optimizer {
 
   std::string status() const override {
     return "current=" + precise(current_.fitness) + " T=" + describe(temperature_) +
-           " restarts=" + std::to_string(restarts_);
+           " restarts=" + std::to_string(restarts_) + (adaptation_.enabled ? " step=" + describe(adaptation_.factor) : "");
   }
 
  private:
   SearchSpace space_;
   ChangeRanges ranges_;
+  StepAdaptation adaptation_;
   double temperature_, cool_;
   int restart_after_;
   Random random_;

@@ -18,7 +18,7 @@ using namespace skillforge::optimizers;
 class TabuSearch final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + SettingsSchema{
+    return ChangeRanges::schema() + StepAdaptation::schema() + SettingsSchema{
         {"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000},
         {"listsize", Value(1000), "how many tried solutions the tabu list keeps", 1, 1000000},
         {"similarity", Value("normalized"),
@@ -29,7 +29,7 @@ class TabuSearch final : public Optimizer {
     };
   }
   explicit TabuSearch(const OptimizerContext& c)
-      : space_(c.space), ranges_(ChangeRanges::from(c.settings)),
+      : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
         batch_(static_cast<std::size_t>(c.settings.integer("batch"))),
         listsize_(static_cast<std::size_t>(c.settings.integer("listsize"))),
         threshold_(c.settings.real("threshold")),
@@ -50,7 +50,7 @@ class TabuSearch final : public Optimizer {
       ParameterVector y;
       int tries = 0;
       do {
-        y = neighbour(space_, current_.x, ranges_, random_);
+        y = neighbour(space_, current_.x, ranges_, random_, adaptation_.factor);
       } while (isTabu(y, batch) && ++tries < max_tries_);
       if (tries > 0) rejected_ += tries;
       batch.push_back(std::move(y));
@@ -64,13 +64,16 @@ class TabuSearch final : public Optimizer {
       if (tabu_.size() > listsize_) tabu_.pop_front();
     }
     const std::size_t b = bestIndex(fitness);
-    if (!started_ || fitness[b] > current_.fitness) current_ = {candidates[b], fitness[b]};
+    const bool improved = fitness[b] > current_.fitness;
+    if (!started_ || improved) current_ = {candidates[b], fitness[b]};
+    if (started_) adaptation_.record(improved);
     started_ = true;
   }
 
   std::string status() const override {
     return "current=" + describe(current_.fitness) + " tabu=" + std::to_string(tabu_.size()) +
-           " rejected=" + std::to_string(rejected_);
+           " rejected=" + std::to_string(rejected_) +
+           (adaptation_.enabled ? " step=" + describe(adaptation_.factor) : "");
   }
 
  private:
@@ -81,7 +84,8 @@ class TabuSearch final : public Optimizer {
       return sum < threshold_;
     }
     for (std::size_t i = 0; i < a.size(); ++i)
-      if (std::abs(a[i] - b[i]) >= threshold_ * ranges_.scale(space_[i])) return false;
+      // Measured in the current step, so an adapted neighbourhood does not become all tabu.
+      if (std::abs(a[i] - b[i]) >= threshold_ * ranges_.scale(space_[i]) * adaptation_.factor) return false;
     return true;
   }
   bool isTabu(const ParameterVector& y, const std::vector<ParameterVector>& batch) const {
@@ -94,6 +98,7 @@ class TabuSearch final : public Optimizer {
 
   SearchSpace space_;
   ChangeRanges ranges_;
+  StepAdaptation adaptation_;
   std::size_t batch_, listsize_;
   double threshold_;
   int max_tries_;
