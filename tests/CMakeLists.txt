@@ -74,3 +74,11 @@ add_test(NAME examples.third_party_optimizer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/third_party_optimizer.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/third_party)
 set_tests_properties(examples.third_party_optimizer PROPERTIES TIMEOUT 600)
+
+# The optimizer benchmark still runs and spends exactly its budget (a tiny grid; quality is
+# measured by the benchmark itself, docs/benchmarks.md).
+if(TARGET skillforge_bench_optimizers)
+  add_test(NAME bench.optimizers_runs_a_small_grid
+           COMMAND skillforge_bench_optimizers --seeds 1 --budget 120 --dimensions 3 --threads 1
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/optimizer-bench)
+endif()

@@ -120,6 +120,43 @@ TEST(PagmoBridge, CanBeDroppedMidRunWhilePagmoWaitsForAFitness) {
 }
 #endif
 
+// The start is lucky once: its first evaluation says 100, every later one the truth. A search
+// that trusts that value never moves; re-evaluating wears the luck down and the search goes on.
+class LuckyStart : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LuckyStart, ReevaluatingTheCurrentSolutionWearsDownALuckyValue) {
+  for (const bool reevaluate : {false, true}) {
+    OptimizerRun run(GetParam(), box(4, 3.0), std::string("minChange = -0.5; maxChange = 0.5; ") +
+                                                  (reevaluate ? "reevaluate = 3;" : ""));
+    bool first = true;
+    run.run([&](const ParameterVector& x) {
+      if (first) {
+        first = false;
+        return 100.0;
+      }
+      return sphere(x);
+    }, 600);
+    const double last = sphere(run.evaluated.back().first);  // the start is at -16, the optimum at 0
+    if (reevaluate)
+      EXPECT_GT(last, -1.0) << GetParam() << " did not get past the lucky start";
+    else if (GetParam() != "sa")  // sa may still accept a worse move; the others are stuck for good
+      EXPECT_LT(last, -8.0) << GetParam() << " left a start it believes is 100";
+  }
+}
+
+TEST(Reevaluation, ADeterministicObjectiveIsReevaluatedOnlyOnce) {
+  for (const std::string algorithm : {"hcr", "tabu"}) {  // sa would leave the start: moves of equal fitness pass
+  OptimizerRun run(algorithm, box(3, 2.0), "minChange = -0.5; maxChange = 0.5; reevaluate = 2;");
+  const ParameterVector start(3, 2.0);
+  run.run([](const ParameterVector&) { return -1.0; }, 300);  // nothing ever improves: the start stays current
+  const auto repeats = std::count_if(run.evaluated.begin(), run.evaluated.end(),
+                                     [&](const auto& e) { return e.first == start; });
+  EXPECT_EQ(repeats, 2) << algorithm;  // the first evaluation and one re-evaluation that repeated the value
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LocalSearch, LuckyStart, ::testing::Values("hcr", "tabu", "sa"));
+
 TEST(GeneticAlgorithm, ElitismKeepsTheBest) {
   OptimizerRun run("ga", box(6, 4.0), "popSize = 10; nElite = 1; minChange = -1.0; maxChange = 1.0;");
   double best = -std::numeric_limits<double>::infinity();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include <skillforge/skillforge.hpp>
 
@@ -14,6 +15,60 @@ namespace skillforge::optimizers {
 struct Scored {
   ParameterVector x;
   double fitness = -std::numeric_limits<double>::infinity();
+};
+
+// Optional, beyond the thesis: under noise, an elitist search that keeps the first lucky value of
+// its current solution can never move again (nothing real beats the luck). Every `reevaluate`
+// iterations the current solution is evaluated once more and its fitness becomes the mean of all
+// its evaluations, so a lucky value is worn down. A re-evaluation that repeats the value exactly
+// shows the objective is deterministic, and re-evaluating stops.
+struct Reevaluation {
+  int every = 0;  // 0: never (the thesis)
+  int since = 0;  // iterations since the last re-evaluation
+  bool pending = false;
+
+  static SettingsSchema schema() {
+    return {{"reevaluate", Value(0),
+             "every this many iterations, evaluate the current solution again and keep the mean (0: never)", 0,
+             1000000}};
+  }
+  static Reevaluation from(const Settings& s) { return {static_cast<int>(s.integer("reevaluate"))}; }
+
+  // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean.
+  template <class Incumbent>
+  void record(Incumbent& current, double f) {
+    pending = false;
+    if (f == current.fitness && current.evaluations == 1) {
+      every = 0;  // the same value again: no noise to average out
+      return;
+    }
+    current.addEvaluation(f);
+  }
+
+  // In ask(): true when this batch is the re-evaluation of the current solution.
+  bool startIfDue() {
+    if (every == 0 || ++since <= every) return false;
+    since = 0;
+    pending = true;
+    return true;
+  }
+};
+
+// The current solution with every evaluation of it, for Reevaluation.
+struct Incumbent : Scored {
+  double sum = 0;
+  int evaluations = 0;
+
+  void reset(ParameterVector at, double f) {
+    x = std::move(at);
+    fitness = sum = f;
+    evaluations = 1;
+  }
+  void addEvaluation(double f) {
+    sum += f;
+    ++evaluations;
+    fitness = sum / evaluations;
+  }
 };
 
 // Index of the highest fitness (the first of equals); -inf counts as worst.

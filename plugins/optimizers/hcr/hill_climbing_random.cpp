@@ -10,27 +10,28 @@ using namespace skillforge::optimizers;
 class HillClimbingRandom final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + StepAdaptation::schema() +
+    return ChangeRanges::schema() + StepAdaptation::schema() + Reevaluation::schema() +
            SettingsSchema{{"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000}};
   }
   explicit HillClimbingRandom(const OptimizerContext& c)
       : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
-        batch_(static_cast<std::size_t>(c.settings.integer("batch"))), random_(c.seed) {
+        reevaluation_(Reevaluation::from(c.settings)), batch_(static_cast<std::size_t>(c.settings.integer("batch"))), random_(c.seed) {
     requireParameters(space_, "hcr");
     current_.x = initialPoint(space_);
   }
 
   std::vector<ParameterVector> ask() override {
-    if (!started_) return {current_.x};
+    if (!started_ || reevaluation_.startIfDue()) return {current_.x};
     std::vector<ParameterVector> batch;
     for (std::size_t k = 0; k < batch_; ++k) batch.push_back(neighbour(space_, current_.x, ranges_, random_, adaptation_.factor));
     return batch;
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
     const std::size_t b = bestIndex(fitness);
     const bool improved = fitness[b] > current_.fitness;
-    if (!started_ || improved) current_ = {candidates[b], fitness[b]};
+    if (!started_ || improved) current_.reset(candidates[b], fitness[b]);
     if (started_) adaptation_.record(improved);
     started_ = true;
   }
@@ -43,9 +44,10 @@ class HillClimbingRandom final : public Optimizer {
   SearchSpace space_;
   ChangeRanges ranges_;
   StepAdaptation adaptation_;
+  Reevaluation reevaluation_;
   std::size_t batch_;
   Random random_;
-  Scored current_;
+  Incumbent current_;
   bool started_ = false;
 };
 

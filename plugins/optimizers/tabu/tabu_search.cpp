@@ -18,7 +18,7 @@ using namespace skillforge::optimizers;
 class TabuSearch final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + StepAdaptation::schema() + SettingsSchema{
+    return ChangeRanges::schema() + StepAdaptation::schema() + Reevaluation::schema() + SettingsSchema{
         {"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000},
         {"listsize", Value(1000), "how many tried solutions the tabu list keeps", 1, 1000000},
         {"similarity", Value("normalized"),
@@ -30,7 +30,7 @@ class TabuSearch final : public Optimizer {
   }
   explicit TabuSearch(const OptimizerContext& c)
       : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
-        batch_(static_cast<std::size_t>(c.settings.integer("batch"))),
+        reevaluation_(Reevaluation::from(c.settings)), batch_(static_cast<std::size_t>(c.settings.integer("batch"))),
         listsize_(static_cast<std::size_t>(c.settings.integer("listsize"))),
         threshold_(c.settings.real("threshold")),
         max_tries_(static_cast<int>(c.settings.integer("maxTries"))), random_(c.seed) {
@@ -44,7 +44,7 @@ class TabuSearch final : public Optimizer {
   }
 
   std::vector<ParameterVector> ask() override {
-    if (!started_) return {current_.x};
+    if (!started_ || reevaluation_.startIfDue()) return {current_.x};  // already on the tabu list
     std::vector<ParameterVector> batch;
     for (std::size_t k = 0; k < batch_; ++k) {
       ParameterVector y;
@@ -59,13 +59,14 @@ class TabuSearch final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
     for (const auto& x : candidates) {
       tabu_.push_back(x);
       if (tabu_.size() > listsize_) tabu_.pop_front();
     }
     const std::size_t b = bestIndex(fitness);
     const bool improved = fitness[b] > current_.fitness;
-    if (!started_ || improved) current_ = {candidates[b], fitness[b]};
+    if (!started_ || improved) current_.reset(candidates[b], fitness[b]);
     if (started_) adaptation_.record(improved);
     started_ = true;
   }
@@ -99,12 +100,13 @@ class TabuSearch final : public Optimizer {
   SearchSpace space_;
   ChangeRanges ranges_;
   StepAdaptation adaptation_;
+  Reevaluation reevaluation_;
   std::size_t batch_, listsize_;
   double threshold_;
   int max_tries_;
   bool sum_test_ = false;
   Random random_;
-  Scored current_;
+  Incumbent current_;
   bool started_ = false;
   std::deque<ParameterVector> tabu_;
   std::uint64_t rejected_ = 0;
