@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(SkillForge VERSION 0.2.0 LANGUAGES CXX
+project(SkillForge VERSION 0.3.0 LANGUAGES CXX
         DESCRIPTION "Optimize and plan soccer skills for simulated NAO humanoids")
 
 # C++17: Simbody 3.7's headers do not compile as C++20 (docs/platform.md).
@@ -14,6 +14,7 @@ endif()
 include(GNUInstallDirs)
 set(SKILLFORGE_SDK_VERSION ${PROJECT_VERSION})
 set(SKILLFORGE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/skillforge/plugins)
+set(SKILLFORGE_VIEWER_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/skillforge/viewer)
 
 # The build tree mirrors the install tree, so the kernel finds its plugins the same way in both.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
@@ -21,6 +22,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTA
 file(RELATIVE_PATH SKILLFORGE_PLUGIN_RELDIR
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${SKILLFORGE_PLUGIN_INSTALL_DIR})
+file(RELATIVE_PATH SKILLFORGE_VIEWER_RELDIR
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${SKILLFORGE_VIEWER_INSTALL_DIR})
 
 option(SKILLFORGE_BUILD_TESTS "Build the tests" ON)
 option(SKILLFORGE_BUILD_BENCHMARKS "Build the benchmarks" ON)

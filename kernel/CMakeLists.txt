@@ -24,17 +24,23 @@ add_library(skillforge_kernel STATIC
   src/objective.cpp
   src/optimization_problem.cpp
   src/plan_job.cpp
+  src/plan_replay.cpp
   src/plan_svg.cpp
   src/planning_domain.cpp
   src/planning_problem.cpp
   src/optimize_job.cpp
   src/plugin_library.cpp
+  src/replay.cpp
+  src/replay_recorder.cpp
+  src/viewer_page.cpp
+  src/frame_strip.cpp
   src/plugin_objects.cpp
   src/plugin_registry.cpp
   src/plugin_selection.cpp
   src/progress.cpp
   src/run_job.cpp
   src/run_recorder.cpp
+  src/run_report.cpp
   src/svg_chart.cpp
   src/thesis_config.cpp
   src/trace_writer.cpp
@@ -45,7 +51,8 @@ target_link_libraries(skillforge_kernel
   PRIVATE Boost::headers PkgConfig::LIBCONFIGXX PkgConfig::LUA tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 target_compile_definitions(skillforge_kernel PRIVATE
   BOOST_DLL_USE_STD_FS  # no boost_filesystem to link
-  SKILLFORGE_PLUGIN_RELDIR="${SKILLFORGE_PLUGIN_RELDIR}")
+  SKILLFORGE_PLUGIN_RELDIR="${SKILLFORGE_PLUGIN_RELDIR}"
+  SKILLFORGE_VIEWER_RELDIR="${SKILLFORGE_VIEWER_RELDIR}")
 target_compile_options(skillforge_kernel PRIVATE ${SKILLFORGE_WARNINGS})
 
 add_executable(skillforge
@@ -55,7 +62,11 @@ add_executable(skillforge
   app/command_plugins.cpp
   app/command_run.cpp
   app/command_plan.cpp
-  app/command_fidelity.cpp)
+  app/command_fidelity.cpp
+  app/command_view.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_subdirectory(viewer)
+set(SKILLFORGE_HAVE_VIEWER ${SKILLFORGE_HAVE_VIEWER} PARENT_SCOPE)

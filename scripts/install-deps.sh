@@ -12,6 +12,8 @@ packages=(
   # Optional for a build, installed so tests and benchmarks cover them: the pagmo2 bridge
   # plugin and its test, and the peers of bench/optimizers (pagmo2 and NLopt).
   libpagmo-dev libnlopt-cxx-dev
+  # The replay viewer's browser test: Debian's Chromium, driven headless by playwright-core.
+  chromium
 )
 
 sudo_cmd=()
@@ -22,12 +24,32 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# Node.js and npm bundle the replay viewer (three.js from the npm registry): Debian's, unless the
+# machine already has a node and an npm of its own.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -q
-"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+node_major="$(node -p 'process.versions.node.split(".")[0]')"
+if [ "$node_major" -lt 20 ]; then
+  echo "install-deps: Node.js $(node --version) is too old: the viewer's browser test (playwright-core) needs 20 or later" >&2
+  exit 1
+fi
+
+# The viewer's npm packages, exactly as kernel/viewer/package-lock.json pins them; done again
+# only when the lock file changed (the stamp is a copy of the lock it installed).
+viewer="$(cd "$(dirname "$0")/.." && pwd)/kernel/viewer"
+stamp="$viewer/node_modules/.skillforge-installed-lock.json"
+if ! cmp -s "$viewer/package-lock.json" "$stamp" 2>/dev/null; then
+  echo "install-deps: npm ci in kernel/viewer"
+  npm ci --prefix "$viewer" --no-audit --no-fund --loglevel=error
+  cp "$viewer/package-lock.json" "$stamp"
+fi

@@ -35,6 +35,7 @@ add_executable(skillforge_tests
   cli/plugins_command_test.cpp
   cli/run_command_test.cpp
   cli/optimize_behaviour_test.cpp
+  cli/replay_test.cpp
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
@@ -58,6 +59,9 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
                  skillforge_search_astar skillforge_search_greedy
                  ${fixture_targets})
+if(TARGET skillforge_viewer)
+  add_dependencies(skillforge_tests skillforge_viewer)  # the replay tests write pages
+endif()
 if(TARGET skillforge_optimizer_pagmo)
   target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_HAVE_PAGMO_PLUGIN)
   add_dependencies(skillforge_tests skillforge_optimizer_pagmo)
@@ -81,4 +85,14 @@ if(TARGET skillforge_bench_optimizers)
   add_test(NAME bench.optimizers_runs_a_small_grid
            COMMAND skillforge_bench_optimizers --seeds 1 --budget 120 --dimensions 3 --threads 1
                    --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/optimizer-bench)
+endif()
+
+# The replay page in Debian's Chromium, headless, offline (needs the viewer: scripts/install-deps.sh).
+if(SKILLFORGE_HAVE_VIEWER)
+  add_test(NAME viewer.page_in_headless_chromium
+           COMMAND ${SKILLFORGE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_page_test.mjs $<TARGET_FILE:skillforge>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/viewer ${PROJECT_SOURCE_DIR}/kernel/viewer)
+  set_tests_properties(viewer.page_in_headless_chromium PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "SkillForge: the viewer's browser test is not registered: the viewer is not built")
 endif()

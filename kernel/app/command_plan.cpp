@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "plan_job.hpp"
+#include "plan_replay.hpp"
 #include "plan_svg.hpp"
 #include "skillforge/error.hpp"
 
@@ -14,13 +15,14 @@ namespace skillforge::cli {
 void addPlanCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plan", "Plan the behaviours that bring the agent to a pose, and draw the plan");
   struct Args {
-    std::string config, out;
+    std::string config, out, record;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the plan config")->required();
   cmd->add_flag("--json", args->json, "print the plan as JSON");
   cmd->add_option("--out", args->out, "where trajectory.svg goes (default: runs/<name>)");
+  cmd->add_option("--record", args->record, "record the plan as a replay for `skillforge view` (the predicted poses)");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::PlanJob job(args->config, registry);
@@ -32,6 +34,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     std::ofstream svg(dir / "trajectory.svg");
     if (!svg) throw InputError((dir / "trajectory.svg").string() + ": cannot write the picture");
     svg << kernel::renderPlanSvg(job.spec(), plan, job.name() + " (" + job.searchName() + ")");
+    if (!args->record.empty()) kernel::writeReplay(kernel::planReplay(job, plan), args->record);
     if (args->json) {
       std::cout << kernel::toJson(plan).dump(2) << '\n';
     } else {

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "experiment_json.hpp"
 #include "run_job.hpp"
+#include "replay_recorder.hpp"
 #include "trace_writer.hpp"
 #include "trajectory_plot.hpp"
 
@@ -39,7 +40,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config;
     bool json = false;
-    std::string trace, plot;
+    std::string trace, plot, record;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -48,6 +49,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
   cmd->add_option("--trace", args->trace, "write every simulated cycle to this CSV file");
   cmd->add_option("--plot", args->plot, "draw the torso's and the ball's paths to this SVG file");
+  cmd->add_option("--record", args->record, "record a replay (every body, every cycle) to this file for `skillforge view`");
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     std::optional<std::uint64_t> seed_override;
@@ -56,18 +58,18 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     std::unique_ptr<kernel::TraceWriter> trace;
     if (!args->trace.empty()) trace = std::make_unique<kernel::TraceWriter>(args->trace);
     kernel::TrajectoryPlot plot(job.setup().behaviour().behaviourName());
-    const kernel::CycleObserver to_trace = trace ? trace->observer() : kernel::CycleObserver{};
-    const kernel::CycleObserver to_plot = plot.observer();
     const bool plotting = !args->plot.empty();
-    kernel::CycleObserver observer;
-    if (trace || plotting)
-      observer = [&](const Perception& p, const GroundTruth& g, const JointVelocities& c) {
-        if (to_trace) to_trace(p, g, c);
-        if (plotting) to_plot(p, g, c);
-      };
+    std::unique_ptr<kernel::ReplayRecorder> replay;
+    if (!args->record.empty())
+      replay = std::make_unique<kernel::ReplayRecorder>(job.setup().behaviour().behaviourName());
+    const kernel::CycleObserver observer =
+        kernel::allOf({trace ? trace->observer() : kernel::CycleObserver{},
+                       plotting ? plot.observer() : kernel::CycleObserver{},
+                       replay ? replay->observer() : kernel::CycleObserver{}});
     const auto started = std::chrono::steady_clock::now();
     const std::vector<kernel::ExperimentData> results = job.run(observer);
     if (plotting) plot.write(args->plot);
+    if (replay) replay->write(args->record);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
     bool any_failed = false;

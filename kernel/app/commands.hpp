@@ -12,5 +12,6 @@ void addOptimizeCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addPlanCommand(CLI::App& app, int& exit_code);
 void addFidelityCommand(CLI::App& app, int& exit_code);
+void addViewCommand(CLI::App& app, int& exit_code);
 
 }  // namespace skillforge::cli

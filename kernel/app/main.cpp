@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addRunCommand(app, exit_code);
   skillforge::cli::addPlanCommand(app, exit_code);
   skillforge::cli::addFidelityCommand(app, exit_code);
+  skillforge::cli::addViewCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

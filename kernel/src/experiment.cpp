@@ -32,7 +32,7 @@ class ObservedSimulator {
   ObservedSimulator(Simulator& sim, const CycleObserver& observer) : sim_(sim), observer_(observer) {}
   void step(const JointVelocities& command) {
     sim_.step(command);
-    if (observer_) observer_(sim_.perception(), sim_.groundTruth(), command);
+    if (observer_) observer_(sim_, sim_.perception(), sim_.groundTruth(), command);
   }
   void reset(std::uint64_t seed) { sim_.reset(seed); }
   void beamAgent(double x, double y, double heading) { sim_.beamAgent(x, y, heading); }

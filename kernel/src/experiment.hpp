@@ -3,6 +3,9 @@
 // objective scores. It is the kernel's, not a simulator's: every backend runs the same protocol.
 #pragma once
 
+#include <algorithm>
+#include <vector>
+
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -46,8 +49,20 @@ struct ExperimentData {
   double simulation_time_s = 0;     // simulated time the whole experiment took
 };
 
-// Called after every simulated cycle, with what the agent perceived and the ground truth.
-using CycleObserver = std::function<void(const Perception&, const GroundTruth&, const JointVelocities&)>;
+// Called after every simulated cycle, with the simulator (for what else it can tell, such as its
+// bodies' poses), what the agent perceived, the ground truth and the command of the cycle.
+using CycleObserver =
+    std::function<void(const Simulator&, const Perception&, const GroundTruth&, const JointVelocities&)>;
+
+// One observer that calls each of `observers` that is set, in order.
+inline CycleObserver allOf(std::vector<CycleObserver> observers) {
+  observers.erase(std::remove_if(observers.begin(), observers.end(), [](const CycleObserver& o) { return !o; }),
+                  observers.end());
+  if (observers.empty()) return {};
+  return [observers](const Simulator& s, const Perception& p, const GroundTruth& g, const JointVelocities& c) {
+    for (const auto& observer : observers) observer(s, p, g, c);
+  };
+}
 
 // Runs one experiment. `prepare` (may be null) is executed right after the beam, before the
 // wait: it brings the robot into the behaviour's starting pose. `seed` seeds the simulator's

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 
+#include "replay_recorder.hpp"
 #include "skillforge/error.hpp"
 #include "skillforge/random.hpp"
 
@@ -151,6 +152,14 @@ nlohmann::ordered_json BehaviourOptimization::summarizeBest(const Evaluation& be
           {"ball_displacement_m", {{"x", get("ball_displacement_x_m")}, {"y", get("ball_displacement_y_m")}}},
           {"behaviour_duration_s", get("behaviour_duration_s")},
           {"fell_fraction", get("fell")}};
+}
+
+std::optional<Replay> BehaviourOptimization::replayOf(const ParameterVector& x, std::uint64_t item,
+                                                     const std::string& title) const {
+  const std::unique_ptr<Simulator> simulator = setup_->makeSimulator(noise_seed_);
+  ReplayRecorder recorder(title);
+  setup_->run(*simulator, x, itemSeed(noise_seed_, item), recorder.observer());
+  return recorder.replay();
 }
 
 }  // namespace skillforge::kernel

@@ -5,12 +5,15 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "benchmark_problem.hpp"
 #include "experiment_setup.hpp"
 #include "objective.hpp"
+#include "replay.hpp"
 #include "skillforge/executor.hpp"
 
 namespace skillforge::kernel {
@@ -28,6 +31,11 @@ class OptimizationProblem {
   virtual void saveBest(const ParameterVector&, const std::filesystem::path&) const {}
   // The summary's numbers about the best candidate, from its combined evaluation.
   virtual nlohmann::ordered_json summarizeBest(const Evaluation&) const { return nullptr; }
+  // A replay of work item `item` run again with x (the same seed, so the same experiment), for
+  // the run's report; nothing where there is nothing to watch.
+  virtual std::optional<Replay> replayOf(const ParameterVector&, std::uint64_t /*item*/, const std::string& /*title*/) const {
+    return std::nullopt;
+  }
 };
 
 // One evaluation from a candidate's repetitions: the mean fitness (and its spread), the mean of
@@ -58,6 +66,7 @@ class BehaviourOptimization final : public OptimizationProblem {
   nlohmann::ordered_json describe() const override;
   void saveBest(const ParameterVector& best, const std::filesystem::path& run_dir) const override;
   nlohmann::ordered_json summarizeBest(const Evaluation& best) const override;
+  std::optional<Replay> replayOf(const ParameterVector& x, std::uint64_t item, const std::string& title) const override;
   const ExperimentSetup& setup() const { return *setup_; }
 
  private:

@@ -9,6 +9,7 @@
 #include "plugin_objects.hpp"
 #include "progress.hpp"
 #include "run_recorder.hpp"
+#include "run_report.hpp"
 #include "thesis_config.hpp"
 #include "skillforge/random.hpp"
 
@@ -202,6 +203,29 @@ void OptimizeJob::checkRepetitions(std::ostream& log) {
   }
 }
 
+void OptimizeJob::writeReport(const fs::path& run_dir, const BestSoFar& best, std::ostream& log) const {
+  try {
+    std::vector<Replay> replays;
+    const auto reps = static_cast<std::uint64_t>(problem_->repetitions());
+    if (best.any) {
+      // Evaluation e's first experiment is work item e * numExp: run again, it is the same experiment.
+      if (auto initial = problem_->replayOf(initialPoint(problem_->space()), 0, "initial behaviour (evaluation 0, experiment 1)"))
+        replays.push_back(std::move(*initial));
+      if (auto optimized = problem_->replayOf(best.parameters, best.evaluation * reps,
+                                              "best behaviour (evaluation " + std::to_string(best.evaluation) +
+                                                  ", experiment 1)"))
+        replays.push_back(std::move(*optimized));
+      if (replays.size() == 2) {
+        writeReplay(replays[0], run_dir / "initial.replay.json");
+        writeReplay(replays[1], run_dir / "best.replay.json");
+      }
+    }
+    writeRunReport(run_dir, replays);
+  } catch (const std::exception& e) {
+    log << "note: report.html not written: " << e.what() << '\n';
+  }
+}
+
 OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, const RunOptions& options) {
   RunRecorder recorder = options.resume ? RunRecorder::resume(run_dir, problem_->space())
                                         : RunRecorder(run_dir, problem_->space());
@@ -304,6 +328,7 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
     throw;
   }
   finish(stop_reason);
+  writeReport(run_dir, recorder.best(), log);
   const BestSoFar& best = recorder.best();
   return {run_dir, recorder.evaluations(), best.any, best.fitness, stop_reason};
 }

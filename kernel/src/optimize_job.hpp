@@ -15,6 +15,7 @@
 #include "optimization_problem.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
+#include "run_recorder.hpp"
 #include "skillforge/executor.hpp"
 #include "skillforge/optimizer.hpp"
 
@@ -61,6 +62,9 @@ class OptimizeJob {
  private:
   std::vector<Evaluation> evaluateBatch(const std::vector<ParameterVector>& batch, std::uint64_t first_id);
   nlohmann::ordered_json validate(const ParameterVector& start, const ParameterVector& best, std::ostream& log);
+  // report.html, with the initial and the best behaviour's first experiment replayed. A report
+  // that cannot be made is a note in the log: the run's results are already saved.
+  void writeReport(const std::filesystem::path& run_dir, const BestSoFar& best, std::ostream& log) const;
   void checkRepetitions(std::ostream& log);
 
   std::filesystem::path config_file_;

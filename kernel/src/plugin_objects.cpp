@@ -161,6 +161,12 @@ class CheckedSimulator final : public Simulator {
     return callPlugin(who_, "groundTruth", [&] { return inner_->groundTruth(); });
   }
   double cycle_s() const override { return callPlugin(who_, "cycle_s", [&] { return inner_->cycle_s(); }); }
+  std::vector<BodyModel> bodyModels() const override {
+    return callPlugin(who_, "bodyModels", [&] { return inner_->bodyModels(); });
+  }
+  std::vector<Pose> bodyPoses() const override {
+    return callPlugin(who_, "bodyPoses", [&] { return inner_->bodyPoses(); });
+  }
 
  private:
   std::shared_ptr<Simulator> inner_;

@@ -14,7 +14,9 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : file_(file), out_(
 }
 
 CycleObserver TraceWriter::observer() {
-  return [this](const Perception& p, const GroundTruth& g, const JointVelocities& c) { write(p, g, c); };
+  return [this](const Simulator&, const Perception& p, const GroundTruth& g, const JointVelocities& c) {
+    write(p, g, c);
+  };
 }
 
 void TraceWriter::write(const Perception& p, const GroundTruth& g, const JointVelocities& command) {

@@ -7,7 +7,7 @@
 namespace skillforge::kernel {
 
 CycleObserver TrajectoryPlot::observer() {
-  return [this](const Perception& p, const GroundTruth& g, const JointVelocities&) {
+  return [this](const Simulator&, const Perception& p, const GroundTruth& g, const JointVelocities&) {
     // A new experiment starts when simulated time goes back (each one starts from a reset).
     if (experiments_.empty() || p.time_s < experiments_.back().last_time) experiments_.emplace_back();
     Paths& paths = experiments_.back();

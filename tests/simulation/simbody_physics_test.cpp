@@ -33,7 +33,7 @@ TEST(SimbodyPhysics, FeetCarryTheWholeModelsWeight) {
   Experiments e;
   double last_total = 0;
   e.run(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 2.0; endWhenStill = false;"), 1,
-        [&](const Perception& p, const GroundTruth&, const JointVelocities&) {
+        [&](const Simulator&, const Perception& p, const GroundTruth&, const JointVelocities&) {
           last_total = p.left_foot.force_n.z + p.right_foot.force_n.z;
         });
   EXPECT_NEAR(last_total / 9.81, kNaoMass_kg, 0.01 * kNaoMass_kg);

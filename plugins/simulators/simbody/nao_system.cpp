@@ -112,4 +112,27 @@ GroundTruth NaoSystem::groundTruth(const State& state) const {
   return truth;
 }
 
+std::vector<BodyModel> NaoSystem::bodyModels() const {
+  std::vector<BodyModel> models;
+  for (const NaoBody& body : naoBodies()) {
+    BodyModel model{std::string(body.name), {}};
+    if (body.shape == Shape::Box)
+      model.shapes.push_back({BodyShape::Kind::Box, {body.box_size_m.x, body.box_size_m.y, body.box_size_m.z}, {}});
+    else  // a sphere, or a link without one: drawn as a sphere of its inertia radius
+      model.shapes.push_back({BodyShape::Kind::Sphere, {body.sphere_radius_m, 0, 0}, {}});
+    models.push_back(std::move(model));
+  }
+  return models;
+}
+
+std::vector<Pose> NaoSystem::bodyPoses(const State& state) const {
+  std::vector<Pose> poses;
+  for (const auto& body : bodies) {
+    const Transform& X = body.getBodyTransform(state);
+    const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
+    poses.push_back({fromSimTK(X.p()), q[0], q[1], q[2], q[3]});
+  }
+  return poses;
+}
+
 }  // namespace skillforge::simbody

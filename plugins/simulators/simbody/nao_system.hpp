@@ -49,6 +49,9 @@ class NaoSystem {
   JointAngles jointAngles_deg(const SimTK::State& state) const;
   // Needs Velocity.
   GroundTruth groundTruth(const SimTK::State& state) const;
+  // For replays: the bodies' shapes (a shapeless link as a small sphere), then their poses.
+  std::vector<BodyModel> bodyModels() const;
+  std::vector<Pose> bodyPoses(const SimTK::State& state) const;
   // Lowest point of the robot's shapes above the ground (Position).
   double lowestPoint_m(const SimTK::State& state) const;
 

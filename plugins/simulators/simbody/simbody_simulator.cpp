@@ -112,6 +112,9 @@ class SimbodySimulator final : public Simulator {
 
   const Perception& perception() const override { return perception_; }
 
+  std::vector<BodyModel> bodyModels() const override { return stepper_->nao().bodyModels(); }
+  std::vector<Pose> bodyPoses() const override { return stepper_->nao().bodyPoses(stepper_->state()); }
+
   GroundTruth groundTruth() const override {
     stepper_->nao().system.realize(stepper_->state(), SimTK::Stage::Velocity);  // after a placeBall()
     return stepper_->nao().groundTruth(stepper_->state());

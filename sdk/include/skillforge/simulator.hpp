@@ -34,6 +34,11 @@ class SKILLFORGE_EXPORT Simulator {
   virtual GroundTruth groundTruth() const = 0;
   // Seconds per step() (SimSpark: 0.02).
   virtual double cycle_s() const { return 0.02; }
+
+  // For replays (skillforge run --record): the bodies to draw, once, and each one's pose now,
+  // in the same order. A simulator that cannot tell gives none and replays show only the ball.
+  virtual std::vector<BodyModel> bodyModels() const { return {}; }
+  virtual std::vector<Pose> bodyPoses() const { return {}; }
 };
 
 }  // namespace skillforge

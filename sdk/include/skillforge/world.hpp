@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "skillforge/joints.hpp"
 
@@ -47,6 +48,26 @@ struct GroundTruth {
   Vec3 ball_position_m;
   Vec3 ball_velocity_m_s;
   bool fallen = false;            // torso up z < 0.6 or torso height < 0.25 m
+};
+
+// What a replay draws of one body: its shapes, in the body's frame (x forward, y left, z up when
+// the robot stands at its zero pose).
+struct BodyShape {
+  enum class Kind { Box, Sphere };
+  Kind kind = Kind::Box;
+  Vec3 size_m;     // Box: the full edge lengths; Sphere: the radius in x
+  Vec3 centre_m;   // the shape's centre in the body's frame
+};
+
+struct BodyModel {
+  std::string name;  // the simulator's own, e.g. SimSpark's "lthigh"
+  std::vector<BodyShape> shapes;
+};
+
+// A body's frame in field coordinates: position, and orientation as a unit quaternion.
+struct Pose {
+  Vec3 position_m;
+  double qw = 1, qx = 0, qy = 0, qz = 0;
 };
 
 // Target angular velocity per joint for one cycle, rad/s (SimSpark's hinge effectors).

@@ -1,0 +1,20 @@
+// Still frames of a replay side by side in one SVG, for documents (like the thesis's figures 3.5
+// and 3.8): an orthographic drawing of every body's shapes and the ball, from the side, the front
+// or above. The stills span the part of the first segment where the robot moves.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "replay.hpp"
+
+namespace skillforge::kernel {
+
+enum class StripView { Side, Front, Top };
+
+StripView stripViewFromName(const std::string& name);  // "side" | "front" | "top"
+
+// Throws InputError when the file cannot be written or the replay has no bodies to draw.
+void writeFrameStrip(const Replay& replay, const std::filesystem::path& file, int frames, StripView view);
+
+}  // namespace skillforge::kernel
