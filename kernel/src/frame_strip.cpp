@@ -93,16 +93,33 @@ StripView stripViewFromName(const std::string& name) {
   return StripView::Side;
 }
 
-void writeFrameStrip(const Replay& replay, const std::filesystem::path& file, int frames, StripView view) {
+void writeFrameStrip(const Replay& replay, const std::filesystem::path& file, int frames, StripView view,
+                     std::optional<std::pair<double, double>> window_s) {
   if (replay.bodies.empty() || replay.frames.empty() || replay.frames.front().bodies.empty())
     throw InputError(file.string() + ": the replay has no bodies to draw (was it recorded from a simulator?)");
   const std::size_t first = replay.segments.empty() ? 0 : replay.segments.front().first_frame;
   const std::size_t end = replay.segments.size() > 1 ? replay.segments[1].first_frame : replay.frames.size();
-  // The stills span the frames where the robot moves (1 mm per cycle summed over its bodies).
+  // The stills span the frames where the robot really moves: more than a tenth of its fastest
+  // motion per cycle (sway and sensor-noise corrections stay below that).
+  double fastest = 0;
+  for (std::size_t f = first; f + 1 < end; ++f) fastest = std::max(fastest, motion(replay.frames[f], replay.frames[f + 1]));
+  const double moving = std::max(0.001 * static_cast<double>(replay.bodies.size()), 0.1 * fastest);
   std::size_t from = first, to = end - 1;
-  constexpr double kMoving_m = 0.001 * 23;
-  while (from + 1 < end && motion(replay.frames[from], replay.frames[from + 1]) < kMoving_m) ++from;
-  while (to > from && motion(replay.frames[to - 1], replay.frames[to]) < kMoving_m) --to;
+  while (from + 1 < end && motion(replay.frames[from], replay.frames[from + 1]) < moving) ++from;
+  while (to > from && motion(replay.frames[to - 1], replay.frames[to]) < moving) --to;
+  if (window_s) {
+    from = first;
+    while (from < end && replay.frames[from].time_s < window_s->first) ++from;
+    to = from;
+    while (to + 1 < end && replay.frames[to + 1].time_s <= window_s->second) ++to;
+    if (from >= end || replay.frames[from].time_s > window_s->second)
+    {
+      std::ostringstream message;
+      message << file.string() << ": no frame between " << window_s->first << " and " << window_s->second
+              << " s (the replay's first segment ends at " << replay.frames[end - 1].time_s << " s)";
+      throw InputError(message.str());
+    }
+  }
   std::vector<std::size_t> chosen;
   for (int k = 0; k < frames; ++k)
     chosen.push_back(frames == 1 ? from : from + (to - from) * static_cast<std::size_t>(k) / static_cast<std::size_t>(frames - 1));

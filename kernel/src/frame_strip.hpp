@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <utility>
 #include <string>
 
 #include "replay.hpp"
@@ -14,7 +16,10 @@ enum class StripView { Side, Front, Top };
 
 StripView stripViewFromName(const std::string& name);  // "side" | "front" | "top"
 
-// Throws InputError when the file cannot be written or the replay has no bodies to draw.
-void writeFrameStrip(const Replay& replay, const std::filesystem::path& file, int frames, StripView view);
+// `window_s` (from, to), when given, replaces the choice of the moving part: stills from `from`
+// to `to` seconds of replay time. Throws InputError when the file cannot be written, the replay
+// has no bodies to draw, or the window holds no frame.
+void writeFrameStrip(const Replay& replay, const std::filesystem::path& file, int frames, StripView view,
+                     std::optional<std::pair<double, double>> window_s = std::nullopt);
 
 }  // namespace skillforge::kernel

@@ -1,6 +1,6 @@
 // A replay: what `skillforge view` plays and `--record` writes. One JSON file (docs/viewer.md):
 // the bodies' shapes once, then per cycle the time, the ball and every body's pose as integers
-// (millimetres, quaternions x 10,000), so ten seconds of a NAO are about 400 kB. A plan adds its
+// (millimetres, quaternions x 10,000), so ten seconds of a NAO are about 300 kB. A plan adds its
 // obstacles and path; experiments recorded one after another are segments of one replay.
 #pragma once
 
