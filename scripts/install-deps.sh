@@ -14,6 +14,8 @@ packages=(
   libpagmo-dev libnlopt-cxx-dev
   # The replay viewer's browser test: Debian's Chromium, driven headless by playwright-core.
   chromium
+  # The mpi executor plugin and its test (Open MPI).
+  libopenmpi-dev openmpi-bin
 )
 
 sudo_cmd=()

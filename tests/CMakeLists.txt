@@ -59,6 +59,9 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
                  skillforge_search_astar skillforge_search_greedy
                  ${fixture_targets})
+if(TARGET skillforge_executor_mpi)
+  add_dependencies(skillforge_tests skillforge_executor_mpi)
+endif()
 if(TARGET skillforge_viewer)
   add_dependencies(skillforge_tests skillforge_viewer)  # the replay tests write pages
 endif()
@@ -85,6 +88,17 @@ if(TARGET skillforge_bench_optimizers)
   add_test(NAME bench.optimizers_runs_a_small_grid
            COMMAND skillforge_bench_optimizers --seeds 1 --budget 120 --dimensions 3 --threads 1
                    --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/optimizer-bench)
+endif()
+
+# The mpi executor under real mpirun: 3 ranks on this machine (needs libopenmpi-dev openmpi-bin).
+find_program(SKILLFORGE_MPIRUN mpirun)
+if(TARGET skillforge_executor_mpi AND SKILLFORGE_MPIRUN)
+  add_test(NAME mpi.three_ranks_match_serial_survive_a_dead_rank
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_executor_test.sh $<TARGET_FILE:skillforge>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi)
+  set_tests_properties(mpi.three_ranks_match_serial_survive_a_dead_rank PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "SkillForge: the MPI test is not registered: no mpi executor plugin or no mpirun")
 endif()
 
 # The replay page in Debian's Chromium, headless, offline (needs the viewer: scripts/install-deps.sh).

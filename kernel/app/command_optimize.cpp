@@ -45,6 +45,7 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
     options.progress_bar = isatty(STDOUT_FILENO) != 0;
     options.stop = &g_stop;
     const kernel::OptimizeOutcome outcome = job.run(dir, std::cout, options);
+    if (!outcome.controller) return;  // an MPI worker rank: rank 0 reports
     std::cout << "stopped: " << outcome.stop_reason << " after " << outcome.evaluations << " evaluations\n";
     if (outcome.found_any) std::cout << "best fitness: " << outcome.best_fitness << '\n';
     std::cout << "run directory: " << outcome.run_dir.string() << '\n';

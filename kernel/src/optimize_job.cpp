@@ -227,6 +227,11 @@ void OptimizeJob::writeReport(const fs::path& run_dir, const BestSoFar& best, st
 }
 
 OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, const RunOptions& options) {
+  // The executor first: on an MPI worker rank, open() serves evaluations until the controller
+  // is done, and such a process must touch no file of the run.
+  executor_instance_->open([&](std::size_t index) { return problem_->makeWorker(index); });
+  if (!executor_instance_->isController()) return {run_dir, 0, false, 0, "served evaluations", false};
+
   RunRecorder recorder = options.resume ? RunRecorder::resume(run_dir, problem_->space())
                                         : RunRecorder(run_dir, problem_->space());
   const auto started = std::chrono::steady_clock::now();
@@ -263,8 +268,6 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
   };
 
   try {
-    executor_instance_->open([&](std::size_t index) { return problem_->makeWorker(index); });
-    if (!executor_instance_->isController()) return {run_dir, 0, false, 0, "served evaluations"};
     checkRepetitions(log);
 
     // Replaying the journal: the optimizer asks what it asked before (same seed, same tells), and

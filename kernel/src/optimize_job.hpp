@@ -37,6 +37,7 @@ struct OptimizeOutcome {
   bool found_any = false;
   double best_fitness = 0;
   std::string stop_reason;
+  bool controller = true;  // false on an MPI worker rank, which only served evaluations
 };
 
 class OptimizeJob {
