@@ -15,9 +15,10 @@ add_fixture_plugin(skillforge_optimizer_other_abi other_abi.cpp)
 add_fixture_plugin(skillforge_optimizer_other_compiler other_compiler.cpp)
 add_fixture_plugin(skillforge_optimizer_not_a_plugin no_entry_points.cpp)
 add_fixture_plugin(skillforge_optimizer_misbehaving misbehaving_optimizer.cpp)
+add_fixture_plugin(skillforge_objective_nan_objective nan_objective.cpp)
 set(fixture_targets fixture_skillforge_optimizer_unresolved fixture_skillforge_optimizer_other_abi
     fixture_skillforge_optimizer_other_compiler fixture_skillforge_optimizer_not_a_plugin
-    fixture_skillforge_optimizer_misbehaving)
+    fixture_skillforge_optimizer_misbehaving fixture_skillforge_objective_nan_objective)
 
 set(SKILLFORGE_TEST_TEMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 configure_file(support/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
@@ -36,6 +37,7 @@ add_executable(skillforge_tests
   cli/run_command_test.cpp
   cli/optimize_behaviour_test.cpp
   cli/replay_test.cpp
+  cli/objective_plugin_test.cpp
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
@@ -57,7 +59,7 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
-                 skillforge_search_astar skillforge_search_greedy
+                 skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point
                  ${fixture_targets})
 if(TARGET skillforge_executor_mpi)
   add_dependencies(skillforge_tests skillforge_executor_mpi)

@@ -1,9 +1,13 @@
 #include "objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "config_file.hpp"
 #include "lua_objective.hpp"
+#include "nearest_name.hpp"
+#include "plugin_objects.hpp"
+#include "plugin_selection.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -34,6 +38,36 @@ class BuiltinObjective final : public Objective {
   double target_m_;
 };
 
+bool isBuiltin(const std::string& name) {
+  return name == "sideKick" || name == "forwardKick" || name == "distanceKick";
+}
+
+// An objective plugin's score of the experiment, the kernel's data handed over as the SDK's.
+class PluginObjective final : public Objective {
+ public:
+  explicit PluginObjective(std::unique_ptr<skillforge::Objective> inner) : inner_(std::move(inner)) {}
+  double score(const ExperimentData& d) override {
+    ExperimentOutcome o;
+    o.behaviour_duration_s = d.behaviour_duration_s;
+    o.fell = d.fell;
+    o.stabilization_time_s = d.stabilization_time_s;
+    o.stabilized = d.stabilized;
+    o.agent_initial_position_m = d.agent_initial_position_m;
+    o.agent_final_position_m = d.agent_final_position_m;
+    o.agent_displacement_m = d.agent_displacement_m;
+    o.agent_initial_orientation_deg = d.agent_initial_orientation_deg;
+    o.agent_final_orientation_deg = d.agent_final_orientation_deg;
+    o.ball_initial_position_m = d.ball_initial_position_m;
+    o.ball_final_position_m = d.ball_final_position_m;
+    o.ball_displacement_m = d.ball_displacement_m;
+    o.simulation_time_s = d.simulation_time_s;
+    return inner_->score(o);
+  }
+
+ private:
+  std::unique_ptr<skillforge::Objective> inner_;
+};
+
 }  // namespace
 
 double bell(double x, double mu, double sigma2) {
@@ -42,29 +76,38 @@ double bell(double x, double mu, double sigma2) {
 
 const char* builtinObjectiveNames() { return "sideKick, forwardKick, distanceKick"; }
 
-ObjectiveFactory objectiveFromConfig(const Settings& config) {
+ObjectiveFactory objectiveFromConfig(const Settings& config, PluginRegistry& registry) {
   const Value* script = config.find("objectiveScript");
-  const Value* name = config.find("objective");
-  if (script && !script->asString().empty() && name && !name->asString().empty())
+  const Value* group = config.find("objective");
+  const Value* name = group && group->is(Value::Type::Group) ? group->find("name") : nullptr;
+  const bool named = name && name->is(Value::Type::String) && !name->asString().empty();
+  if (script && !script->asString().empty() && named)
     throw InputError(name->where.describe() + ": give 'objective' or 'objectiveScript', not both");
   ObjectiveFactory factory;
   if (script && !script->asString().empty()) {
     const std::filesystem::path file = resolveConfigPath(*script);
     factory = [file] { return std::make_unique<LuaObjective>(file); };
-  } else if (name && !name->asString().empty()) {
+  } else if (named && isBuiltin(name->asString())) {
+    if (group->members().size() > 1)
+      throw InputError(group->where.describe() + ": the built-in objective '" + name->asString() +
+                       "' takes no settings (distanceKick's target is objectiveTarget)");
     const std::string& n = name->asString();
     const Value* target = config.find("objectiveTarget");
     const double target_m = target ? target->asFloat() : 0.0;
-    BuiltinObjective::Kind kind;
-    if (n == "sideKick") kind = BuiltinObjective::Kind::SideKick;
-    else if (n == "forwardKick") kind = BuiltinObjective::Kind::ForwardKick;
-    else if (n == "distanceKick") kind = BuiltinObjective::Kind::DistanceKick;
-    else
-      throw InputError(name->where.describe() + ": unknown objective '" + n + "' (built in: " +
-                       builtinObjectiveNames() + "; or write one in Lua with objectiveScript)");
+    const BuiltinObjective::Kind kind = n == "sideKick"      ? BuiltinObjective::Kind::SideKick
+                                        : n == "forwardKick" ? BuiltinObjective::Kind::ForwardKick
+                                                             : BuiltinObjective::Kind::DistanceKick;
     if (kind == BuiltinObjective::Kind::DistanceKick && !(target_m > 0))
       throw InputError(name->where.describe() + ": the distanceKick objective needs objectiveTarget = <distance in m>");
     factory = [kind, target_m] { return std::make_unique<BuiltinObjective>(kind, target_m); };
+  } else if (named) {
+    const auto plugins = registry.namesOf(PluginKind::Objective);
+    if (std::find(plugins.begin(), plugins.end(), name->asString()) == plugins.end())
+      throw InputError(name->where.describe() + ": unknown objective '" + name->asString() + "' (built in: " +
+                       builtinObjectiveNames() + (plugins.empty() ? "" : "; plugins: " + joinNames(plugins)) +
+                       "; or write one in Lua with objectiveScript)");
+    const SelectedPlugin plugin = selectPlugin(registry, PluginKind::Objective, *group);
+    factory = [plugin] { return std::make_unique<PluginObjective>(makeObjective(*plugin.plugin, ObjectiveContext{plugin.settings})); };
   } else {
     throw InputError(config.where.describe() + ": a behaviour optimization needs an objective: objectiveScript = "
                      "\"file.lua\" or objective = \"sideKick\" (built in: " + builtinObjectiveNames() + ")");

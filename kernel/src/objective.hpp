@@ -9,6 +9,7 @@
 #include <string>
 
 #include "experiment.hpp"
+#include "plugin_registry.hpp"
 #include "skillforge/settings.hpp"
 
 namespace skillforge::kernel {
@@ -23,10 +24,11 @@ class Objective {
 // Makes one objective per worker (a Lua state is not shared between threads).
 using ObjectiveFactory = std::function<std::unique_ptr<Objective>()>;
 
-// The config's objective: `objectiveScript` (a file, relative to the config) or `objective` (a
-// built-in name, with `objectiveTarget` for distanceKick). Throws InputError naming file:line.
+// The config's objective: `objectiveScript` (a file, relative to the config) or `objective`, a
+// group { name = ...; settings } (a string name is made one): a built-in (with `objectiveTarget`
+// for distanceKick) or an objective plugin from `registry`. Throws InputError naming file:line.
 // The factory is tried once here, so a script with a syntax error fails before any work.
-ObjectiveFactory objectiveFromConfig(const Settings& config);
+ObjectiveFactory objectiveFromConfig(const Settings& config, PluginRegistry& registry);
 
 // The names of the built-in objectives, for messages and docs.
 const char* builtinObjectiveNames();

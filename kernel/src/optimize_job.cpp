@@ -75,7 +75,9 @@ SettingsSchema OptimizeJob::schema() {
       {"executor", Value::group(), "how batches are evaluated: { name = \"serial\" | \"threads\"; ... }"},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
       {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
-      {"objective", Value(""), "a built-in objective instead: sideKick, forwardKick, distanceKick"},
+      {"objective", Value::group(),
+       "instead of a script: a built-in objective (sideKick, forwardKick, distanceKick), an objective plugin's "
+       "name, or { name = \"...\"; its settings }"},
       {"objectiveTarget", Value(0.0), "distanceKick: the distance to kick to, m"},
       {"validation", Value(0), "after the run, score the start and the best again on this many fresh "
                                "experiments: the best of a noisy run is optimistic (0: off)", 0, 100000},
@@ -124,7 +126,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
         applySchema(config.at("problem"), BenchmarkProblem::schema(), "the benchmark problem"), deriveSeed(seed_, 1));
   } else {
     auto setup = std::make_unique<ExperimentSetup>(config, registry);
-    problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config), deriveSeed(seed_, 1));
+    problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config, registry), deriveSeed(seed_, 1));
   }
   repetitions_ = problem_->repetitions();
   validation_experiments_ = static_cast<std::uint64_t>(config.integer("validation"));

@@ -34,7 +34,7 @@ std::string loaderMessage(const std::exception& e) {
 
 bool validKind(PluginKind kind) {
   const int k = static_cast<int>(kind);
-  return k >= static_cast<int>(PluginKind::Simulator) && k <= static_cast<int>(PluginKind::Executor);
+  return k >= static_cast<int>(PluginKind::Simulator) && k <= static_cast<int>(PluginKind::Objective);
 }
 
 }  // namespace

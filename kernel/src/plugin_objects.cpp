@@ -198,7 +198,28 @@ class CheckedSearchMethod final : public SearchMethod {
   std::string who_;
 };
 
+class CheckedObjective final : public skillforge::Objective {
+ public:
+  CheckedObjective(std::shared_ptr<skillforge::Objective> inner, std::string who)
+      : inner_(std::move(inner)), who_(std::move(who)) {}
+  double score(const ExperimentOutcome& experiment) override {
+    const double f = callPlugin(who_, "score", [&] { return inner_->score(experiment); });
+    if (!std::isfinite(f))
+      throw InputError(who_ + ": score() returned " + std::to_string(f) + "; an objective must return a finite number");
+    return f;
+  }
+
+ private:
+  std::shared_ptr<skillforge::Objective> inner_;
+  std::string who_;
+};
+
 }  // namespace
+
+std::unique_ptr<skillforge::Objective> makeObjective(const PluginLibrary& plugin, const ObjectiveContext& context) {
+  auto made = createFromPlugin<skillforge::Objective>(plugin, "skillforge_create_objective", context);
+  return std::make_unique<CheckedObjective>(std::move(made), plugin.label());
+}
 
 std::unique_ptr<SearchMethod> makeSearchMethod(const PluginLibrary& plugin, const SearchMethodContext& context) {
   auto made = createFromPlugin<SearchMethod>(plugin, "skillforge_create_search", context);

@@ -9,6 +9,7 @@
 
 #include "plugin_library.hpp"
 #include "skillforge/executor.hpp"
+#include "skillforge/objective.hpp"
 #include "skillforge/optimizer.hpp"
 #include "skillforge/search.hpp"
 #include "skillforge/simulator.hpp"
@@ -23,5 +24,7 @@ std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const Execut
 std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context);
 std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const SimulatorContext& context);
 std::unique_ptr<SearchMethod> makeSearchMethod(const PluginLibrary& plugin, const SearchMethodContext& context);
+// Its score() must be finite, or the error names the plugin.
+std::unique_ptr<skillforge::Objective> makeObjective(const PluginLibrary& plugin, const ObjectiveContext& context);
 
 }  // namespace skillforge::kernel

@@ -19,7 +19,7 @@ namespace {
 
 constexpr PluginKind kKinds[] = {PluginKind::Simulator, PluginKind::SkillModel,
                                  PluginKind::Optimizer, PluginKind::SearchMethod,
-                                 PluginKind::Executor};
+                                 PluginKind::Executor, PluginKind::Objective};
 
 // skillforge_<kind>_<name>.so -> (kind, name)
 std::optional<std::pair<PluginKind, std::string>> parseFileName(const fs::path& file) {

@@ -86,6 +86,7 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
   }
   take(config, "serverRestartTime");
   if (config.find("algorithm")) groupOf(config, "algorithm");  // a string name becomes a group
+  if (config.find("objective")) groupOf(config, "objective");  // "sideKick" becomes { name = "sideKick"; }
 
   // The rest: a key the algorithm or the skill model takes goes to it.
   SettingsSchema algorithm_schema, skill_schema;

@@ -7,7 +7,7 @@
 # `cmake --install` puts it in SKILLFORGE_PLUGIN_DIR, the installed kernel's plugin folder.
 function(skillforge_add_plugin name)
   cmake_parse_arguments(PLUGIN "" "KIND;OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
-  set(kinds simulator skill optimizer search executor)
+  set(kinds simulator skill optimizer search executor objective)
   if(NOT PLUGIN_KIND IN_LIST kinds)
     message(FATAL_ERROR "skillforge_add_plugin(${name}): KIND must be one of: ${kinds}")
   endif()

@@ -23,6 +23,7 @@
 
 #include "skillforge/error.hpp"
 #include "skillforge/executor.hpp"
+#include "skillforge/objective.hpp"
 #include "skillforge/optimizer.hpp"
 #include "skillforge/search.hpp"
 #include "skillforge/settings.hpp"
@@ -32,7 +33,7 @@
 
 namespace skillforge {
 
-enum class PluginKind { Simulator = 1, SkillModel = 2, Optimizer = 3, SearchMethod = 4, Executor = 5 };
+enum class PluginKind { Simulator = 1, SkillModel = 2, Optimizer = 3, SearchMethod = 4, Executor = 5, Objective = 6 };
 
 inline const char* toString(PluginKind kind) {
   switch (kind) {
@@ -41,6 +42,7 @@ inline const char* toString(PluginKind kind) {
     case PluginKind::Optimizer: return "optimizer";
     case PluginKind::SearchMethod: return "search";
     case PluginKind::Executor: return "executor";
+    case PluginKind::Objective: return "objective";
   }
   return "?";
 }
@@ -125,3 +127,8 @@ Interface* guardedCreate(Make make, FactoryError& error) noexcept {
   SKILLFORGE_PLUGIN_COMMON(CLASS, ::skillforge::PluginKind::Executor, NAME, VERSION,           \
                            DESCRIPTION)                                                        \
   SKILLFORGE_PLUGIN_FACTORY(CLASS, Executor, ExecutorContext, skillforge_create_executor)
+
+#define SKILLFORGE_OBJECTIVE_PLUGIN(CLASS, NAME, VERSION, DESCRIPTION)                         \
+  SKILLFORGE_PLUGIN_COMMON(CLASS, ::skillforge::PluginKind::Objective, NAME, VERSION,          \
+                           DESCRIPTION)                                                        \
+  SKILLFORGE_PLUGIN_FACTORY(CLASS, Objective, ObjectiveContext, skillforge_create_objective)
