@@ -16,6 +16,9 @@ struct Case {
   std::string variant = {};  // names the test when one plugin has several algorithms
 };
 
+// What ctest shows of a case: its plugin (and algorithm), not its bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name << (c.variant.empty() ? "" : ":" + c.variant); }
+
 class EveryOptimizer : public ::testing::TestWithParam<Case> {};
 
 TEST_P(EveryOptimizer, ConvergesOnASphereWithinItsBudget) {
