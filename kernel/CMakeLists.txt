@@ -15,11 +15,13 @@ add_library(skillforge_kernel STATIC
   src/csv.cpp
   src/elf_symbols.cpp
   src/experiment.cpp
+  src/file_text.cpp
   src/fidelity.cpp
   src/experiment_json.cpp
   src/experiment_setup.cpp
   src/joint_controller.cpp
   src/lua_objective.cpp
+  src/markup.cpp
   src/nearest_name.cpp
   src/objective.cpp
   src/optimization_problem.cpp

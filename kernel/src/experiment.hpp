@@ -4,13 +4,13 @@
 #pragma once
 
 #include <algorithm>
-#include <vector>
-
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "skillforge/objective.hpp"
 #include "skillforge/settings.hpp"
 #include "skillforge/simulator.hpp"
 #include "skillforge/skill.hpp"
@@ -37,16 +37,10 @@ struct ExperimentProtocol {
 
 // What an experiment measured. Positions are the torso's centre and the ball's centre, in field
 // coordinates (m); displacements are final - initial.
-struct ExperimentData {
+// What one experiment measured (the SDK's ExperimentOutcome, which objective plugins score), and
+// why it failed, if it did.
+struct ExperimentData : ExperimentOutcome {
   std::string failure;  // empty: the experiment ran to its end
-  double behaviour_duration_s = 0;
-  bool fell = false;    // fallen at any time from the start of the behaviour to the end
-  double stabilization_time_s = 0;  // from the beam to the start of the behaviour
-  bool stabilized = true;           // with gyro stabilization: reached before the timeout
-  Vec3 agent_initial_position_m, agent_final_position_m, agent_displacement_m;
-  double agent_initial_orientation_deg = 0, agent_final_orientation_deg = 0;
-  Vec3 ball_initial_position_m, ball_final_position_m, ball_displacement_m;
-  double simulation_time_s = 0;     // simulated time the whole experiment took
 };
 
 // Called after every simulated cycle, with the simulator (for what else it can tell, such as its

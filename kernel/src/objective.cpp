@@ -46,23 +46,7 @@ bool isBuiltin(const std::string& name) {
 class PluginObjective final : public Objective {
  public:
   explicit PluginObjective(std::unique_ptr<skillforge::Objective> inner) : inner_(std::move(inner)) {}
-  double score(const ExperimentData& d) override {
-    ExperimentOutcome o;
-    o.behaviour_duration_s = d.behaviour_duration_s;
-    o.fell = d.fell;
-    o.stabilization_time_s = d.stabilization_time_s;
-    o.stabilized = d.stabilized;
-    o.agent_initial_position_m = d.agent_initial_position_m;
-    o.agent_final_position_m = d.agent_final_position_m;
-    o.agent_displacement_m = d.agent_displacement_m;
-    o.agent_initial_orientation_deg = d.agent_initial_orientation_deg;
-    o.agent_final_orientation_deg = d.agent_final_orientation_deg;
-    o.ball_initial_position_m = d.ball_initial_position_m;
-    o.ball_final_position_m = d.ball_final_position_m;
-    o.ball_displacement_m = d.ball_displacement_m;
-    o.simulation_time_s = d.simulation_time_s;
-    return inner_->score(o);
-  }
+  double score(const ExperimentData& d) override { return inner_->score(d); }  // the outcome, without why it failed
 
  private:
   std::unique_ptr<skillforge::Objective> inner_;

@@ -1,19 +1,13 @@
 #include "run_report.hpp"
 
-#include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
+#include "markup.hpp"
 #include "viewer_page.hpp"
 
 namespace skillforge::kernel {
 namespace {
-
-std::string readWhole(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string number(const nlohmann::ordered_json& v, int digits = 4) {
   if (!v.is_number()) return "-";
@@ -34,13 +28,13 @@ const nlohmann::ordered_json& member(const nlohmann::ordered_json& j, const char
 std::string text(const nlohmann::ordered_json& j) { return j.is_null() ? "-" : j.is_string() ? j.get<std::string>() : j.dump(); }
 
 std::string row(const std::string& name, const std::string& value) {
-  return "<tr><td>" + escapeHtml(name) + "</td><td><b>" + escapeHtml(value) + "</b></td></tr>\n";
+  return "<tr><td>" + escapeMarkup(name) + "</td><td><b>" + escapeMarkup(value) + "</b></td></tr>\n";
 }
 
 }  // namespace
 
 void writeRunReport(const std::filesystem::path& run_dir, const std::vector<Replay>& replays) {
-  const auto summary = nlohmann::ordered_json::parse(readWhole(run_dir / "summary.json"));
+  const auto summary = nlohmann::ordered_json::parse(readFileText(run_dir / "summary.json"));
   const auto& best = member(summary, "best");
   std::string table = "<table class=\"summary\">\n";
   table += row("algorithm", text(member(member(summary, "algorithm"), "name")) + ", seed " + text(member(summary, "seed")));
@@ -63,7 +57,7 @@ void writeRunReport(const std::filesystem::path& run_dir, const std::vector<Repl
   table += row("simulated / wall time", number(member(summary, "simulated_time_s"), 4) + " s / " +
                                             number(member(summary, "wall_time_s"), 3) + " s");
   table += "</table>\n";
-  const std::string chart = readWhole(run_dir / "fitness.svg");
+  const std::string chart = readFileText(run_dir / "fitness.svg");
   std::vector<PageReplay> pages;
   for (const Replay& r : replays) pages.push_back({r.title, replayJson(r)});
   writeViewerPage(run_dir / "report.html", "SkillForge run: " + text(member(summary, "name")),

@@ -5,22 +5,10 @@
 #include <limits>
 #include <sstream>
 
+#include "markup.hpp"
+
 namespace skillforge::kernel {
 namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Round numbers 1, 2 or 5 times a power of ten, about `count` of them over [lo, hi].
 std::vector<double> ticks(double lo, double hi, int count) {
@@ -81,7 +69,7 @@ std::string renderSvg(const Chart& chart, int width, int height) {
       << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-      << escape(chart.title) << "</text>\n";
+      << escapeMarkup(chart.title) << "</text>\n";
   for (double t : ticks(x_lo, x_hi, 8))
     svg << "<line x1=\"" << px(t) << "\" y1=\"" << top << "\" x2=\"" << px(t) << "\" y2=\"" << top + plot_h
         << "\" stroke=\"#eee\"/><text x=\"" << px(t) << "\" y=\"" << top + plot_h + 16
@@ -93,9 +81,9 @@ std::string renderSvg(const Chart& chart, int width, int height) {
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
       << "\" fill=\"none\" stroke=\"#444\"/>\n"
       << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">"
-      << escape(chart.x_label) << "</text>\n"
+      << escapeMarkup(chart.x_label) << "</text>\n"
       << "<text transform=\"translate(18," << top + plot_h / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-      << escape(chart.y_label) << "</text>\n";
+      << escapeMarkup(chart.y_label) << "</text>\n";
 
   for (const auto& s : chart.series) {
     if (s.as_points) {
@@ -115,7 +103,7 @@ std::string renderSvg(const Chart& chart, int width, int height) {
   for (const auto& s : chart.series) {
     svg << "<rect x=\"" << left + plot_w - 170 << "\" y=\"" << legend_y - 9 << "\" width=\"12\" height=\"12\" fill=\""
         << s.colour << "\"/><text x=\"" << left + plot_w - 152 << "\" y=\"" << legend_y + 1 << "\">"
-        << escape(s.label) << "</text>\n";
+        << escapeMarkup(s.label) << "</text>\n";
     legend_y += 18;
   }
   svg << "</svg>\n";

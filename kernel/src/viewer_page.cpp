@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
+#include "markup.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
@@ -25,13 +27,6 @@ table.summary { border-collapse: collapse; margin-bottom: 12px; }
 table.summary td { padding: 2px 10px 2px 0; }
 )css";
 
-std::string readWhole(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // JSON inside <script>: "</" would end the element early; "<\/" is the same JSON string.
 std::string forScriptElement(std::string json) {
   for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 3)) json.insert(at + 1, "\\");
@@ -39,20 +34,6 @@ std::string forScriptElement(std::string json) {
 }
 
 }  // namespace
-
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::filesystem::path viewerBundlePath() {
   std::error_code ec;
@@ -67,11 +48,11 @@ void writeViewerPage(const std::filesystem::path& file, const std::string& title
     throw InputError("the replay viewer was not built (" + bundle.string() +
                      " is missing): run scripts/install-deps.sh, then build again");
   std::ostringstream page;
-  page << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escapeHtml(title)
-       << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n"
+  page << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escapeMarkup(title)
+       << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << escapeMarkup(title) << "</h1>\n"
        << intro_html << "\n<div class=\"replays\">\n";
   for (const PageReplay& r : replays) {
-    page << "<section class=\"replay\"><h2>" << escapeHtml(r.heading) << "</h2>\n<div class=\"canvas-box\"></div>\n"
+    page << "<section class=\"replay\"><h2>" << escapeMarkup(r.heading) << "</h2>\n<div class=\"canvas-box\"></div>\n"
          << "<div class=\"controls\"><button class=\"play\" type=\"button\">Play</button>"
          << "<select class=\"speed\" title=\"speed\"><option value=\"0.25\">0.25x</option><option value=\"0.5\">0.5x"
             "</option><option value=\"1\" selected>1x</option><option value=\"2\">2x</option><option value=\"4\">4x"
@@ -83,7 +64,7 @@ void writeViewerPage(const std::filesystem::path& file, const std::string& title
          << "</script></section>\n";
   }
   page << "</div>\n";
-  if (!replays.empty()) page << "<script>" << readWhole(bundle) << "</script>\n";
+  if (!replays.empty()) page << "<script>" << readFileText(bundle) << "</script>\n";
   page << "</body></html>\n";
   std::ofstream out(file, std::ios::binary);
   if (!out) throw InputError(file.string() + ": cannot write the page (does the folder exist?)");

@@ -23,6 +23,4 @@ std::filesystem::path viewerBundlePath();
 void writeViewerPage(const std::filesystem::path& file, const std::string& title, const std::string& intro_html,
                      const std::vector<PageReplay>& replays);
 
-std::string escapeHtml(const std::string& text);
-
 }  // namespace skillforge::kernel
