@@ -49,10 +49,11 @@ add_executable(skillforge_tests
   simulation/simbody_determinism_test.cpp
   simulation/simbody_physics_test.cpp
   simulation/fidelity_test.cpp
+  simspark/protocol_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
-target_link_libraries(skillforge_tests PRIVATE skillforge_kernel GTest::gtest_main)
+target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
