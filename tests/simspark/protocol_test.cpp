@@ -3,6 +3,7 @@
 // trace holds, the messages SkillForge writes are byte for byte the recorded client's, frames
 // survive any split of the byte stream, and broken input is an error saying what broke.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 #include "csv.hpp"
 #include "framing.hpp"
 #include "monitor_commands.hpp"
+#include "monitor_state.hpp"
 #include "sexp.hpp"
 #include "test_paths.hpp"
 
@@ -170,6 +172,45 @@ TEST(SimSparkProtocol, BrokenInputIsAnErrorThatSaysWhatBroke) {
             std::string::npos);
   // What the agent does not use is skipped, whatever it holds.
   EXPECT_NO_THROW(parsePercept("(time (now 1))(hear 0.0 self hello)(See (B (pol 1 2 3)))"));
+}
+
+TEST(SimSparkProtocol, MonitorFullStatesGiveTheBallAndTheTorsoAsTheServerHadThem) {
+  std::vector<MonitorState> states;
+  for (const Line& l : transcript("monitor_stream.txt"))
+    if (l.from == 'S') states.push_back(parseMonitorMessage(l.payload));
+  ASSERT_EQ(states.size(), 10u);  // 3 before the commands, 5 after, the (reqfullstate) answer, one more
+  // At connection: a full state. The robot stands where it was beamed, (-3, 0), facing +x.
+  const MonitorState& first = states[0];
+  ASSERT_TRUE(first.full);
+  ASSERT_GT(first.play_modes.size(), 3u);
+  EXPECT_EQ(first.play_modes[3], "PlayOn");
+  EXPECT_EQ(first.play_modes.at(static_cast<std::size_t>(first.play_mode_index.value())), "BeforeKickOff");
+  ASSERT_EQ(first.robots.size(), 1u);
+  EXPECT_EQ(first.robots[0].uniform_number, 1);
+  EXPECT_EQ(first.robots[0].team, "Left");
+  const TorsoPose standing = torsoPose(first.robots[0].torso);
+  EXPECT_NEAR(standing.position_m.x, -3.0, 0.01);
+  EXPECT_NEAR(standing.position_m.y, 0.0, 0.01);
+  EXPECT_NEAR(standing.heading_deg, 0.0, 1.0);
+  EXPECT_GT(standing.up.z, 0.99);
+  ASSERT_TRUE(first.ball_m.has_value());
+  // Incremental messages: the time and, when it changes, the play mode; no poses.
+  EXPECT_FALSE(states[1].full);
+  EXPECT_FALSE(states[1].ball_m.has_value());
+  EXPECT_EQ(states[3].play_mode_index, 3);  // the first message after (playMode PlayOn)
+  EXPECT_DOUBLE_EQ(states[3].game_time_s, 0.02);
+  // The (reqfullstate) answer, after (ball (pos 1 0 0.042)) and (move -2 0.5 0.4 90): exact poses.
+  const MonitorState& answer = states[8];
+  ASSERT_TRUE(answer.full);
+  ASSERT_TRUE(answer.ball_m.has_value());
+  EXPECT_DOUBLE_EQ(answer.ball_m->x, 1.0);
+  EXPECT_DOUBLE_EQ(answer.ball_m->z, 0.0405725);
+  const TorsoPose moved = torsoPose(answer.robots.at(0).torso);
+  EXPECT_DOUBLE_EQ(moved.position_m.x, -1.99998);
+  EXPECT_DOUBLE_EQ(moved.position_m.y, 0.5);
+  EXPECT_DOUBLE_EQ(moved.position_m.z, 0.382242);
+  EXPECT_NEAR(std::abs(moved.heading_deg), 180.0, 0.01);  // (move ... 90) faces -x
+  EXPECT_THROW(parseMonitorMessage("((time 0))(XYZ 0 1)(())"), ProtocolError);
 }
 
 TEST(SimSparkProtocol, NumbersAreWrittenShortAndReadBackExactly) {
