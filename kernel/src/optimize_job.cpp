@@ -72,7 +72,7 @@ SettingsSchema OptimizeJob::schema() {
                   "plugin files to load besides the search path (relative to this config)"),
       {"problem", Value::group(), "a benchmark function to optimize instead of a behaviour"},
       requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings } or \"name\""),
-      {"executor", Value::group(), "how batches are evaluated: { name = \"serial\" | \"threads\"; ... }"},
+      {"executor", Value::group(), "how batches are evaluated: { name = \"serial\" | \"threads\" | \"mpi\"; ... }"},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
       {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
       {"objective", Value::group(),
