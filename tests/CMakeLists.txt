@@ -20,6 +20,10 @@ set(fixture_targets fixture_skillforge_optimizer_unresolved fixture_skillforge_o
     fixture_skillforge_optimizer_other_compiler fixture_skillforge_optimizer_not_a_plugin
     fixture_skillforge_optimizer_misbehaving fixture_skillforge_objective_nan_objective)
 
+# The SimSpark protocol test server, which answers like the recorded rcssserver3d.
+add_executable(fake_simspark_server support/fake_simspark_server.cpp)
+target_link_libraries(fake_simspark_server PRIVATE skillforge_simspark_protocol)
+
 set(SKILLFORGE_TEST_TEMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 configure_file(support/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
 
@@ -50,17 +54,20 @@ add_executable(skillforge_tests
   simulation/simbody_physics_test.cpp
   simulation/fidelity_test.cpp
   simspark/protocol_test.cpp
+  simspark/simspark_backend_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
 target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
+                           SKILLFORGE_FAKE_SIMSPARK_SERVER="$<TARGET_FILE:fake_simspark_server>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
                  skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point
+                 skillforge_simulator_simspark fake_simspark_server
                  ${fixture_targets})
 if(TARGET skillforge_executor_mpi)
   add_dependencies(skillforge_tests skillforge_executor_mpi)
@@ -113,3 +120,10 @@ if(SKILLFORGE_HAVE_VIEWER)
 else()
   message(WARNING "SkillForge: the viewer's browser test is not registered: the viewer is not built")
 endif()
+
+# The simspark simulator against a real rcssserver3d when one is on PATH; reported as skipped
+# (with the reason) otherwise: rcssserver3d is not in Debian 12's archive.
+add_test(NAME simspark.real_rcssserver3d
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simspark/real_server_test.sh $<TARGET_FILE:skillforge>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/real_simspark)
+set_tests_properties(simspark.real_rcssserver3d PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

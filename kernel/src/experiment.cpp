@@ -155,6 +155,8 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
           gyroStill(sim.perception(), protocol.gyro_threshold_deg_s))
         break;
     }
+  } catch (const SimulatorRestarted&) {
+    throw;  // the experiment is run again from the start (ExperimentSetup::run)
   } catch (const std::exception& e) {
     data.failure = e.what();
   }

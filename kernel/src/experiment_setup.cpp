@@ -73,10 +73,23 @@ std::unique_ptr<Simulator> ExperimentSetup::makeSimulator(std::uint64_t seed) co
 
 ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
                                     const CycleObserver& observer) const {
-  const std::unique_ptr<Skill> skill = behaviour_->build(values);
-  std::unique_ptr<Skill> prepare;
-  if (prepare_) prepare = prepare_->build(initialPoint(prepare_->parameters()));
-  return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
+  // A simulator whose server crashed or hung mid-experiment restarts it and says so: run the
+  // experiment again from the start, same seed, fresh behaviours, so nothing of it is lost.
+  constexpr int kAttempts = 3;
+  for (int attempt = 1;; ++attempt) {
+    const std::unique_ptr<Skill> skill = behaviour_->build(values);
+    std::unique_ptr<Skill> prepare;
+    if (prepare_) prepare = prepare_->build(initialPoint(prepare_->parameters()));
+    try {
+      return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
+    } catch (const SimulatorRestarted& e) {
+      if (attempt == kAttempts) {
+        ExperimentData failed;
+        failed.failure = std::string(e.what()) + " (gave up after " + std::to_string(kAttempts) + " attempts)";
+        return failed;
+      }
+    }
+  }
 }
 
 }  // namespace skillforge::kernel

@@ -32,6 +32,8 @@ auto callPlugin(const std::string& who, const char* function, Call&& call) -> de
     return call();
   } catch (const InputError& e) {
     throw InputError(who + ": " + oneLine(e.what()));
+  } catch (const SimulatorRestarted& e) {
+    throw SimulatorRestarted(who + ": " + oneLine(e.what()));
   } catch (const RuntimeError& e) {
     throw RuntimeError(who + ": " + oneLine(e.what()));
   } catch (const std::exception& e) {

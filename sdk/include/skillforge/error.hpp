@@ -22,4 +22,11 @@ class SKILLFORGE_EXPORT RuntimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A simulator lost its world in the middle of an experiment (its server crashed or hung) and has
+// made a new one: the experiment is worth running again, and the kernel does (a few times).
+class SKILLFORGE_EXPORT SimulatorRestarted : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
 }  // namespace skillforge

@@ -1,0 +1,92 @@
+#include "tcp_connection.hpp"
+
+#include <arpa/inet.h>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <thread>
+#include <unistd.h>
+
+#include <skillforge/error.hpp>
+
+namespace skillforge::simspark {
+
+TcpConnection::TcpConnection(const std::string& host, int port, double connect_timeout_s, double timeout_s)
+    : timeout_s_(timeout_s), where_(host + ":" + std::to_string(port)) {
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (inet_pton(AF_INET, host.c_str(), &address.sin_addr) != 1)
+    throw InputError("simspark: '" + host + "' is not an IPv4 address (e.g. 127.0.0.1)");
+  // A server that is still starting refuses connections for a while: try again until the timeout.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(connect_timeout_s);
+  while (true) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (fd_ < 0) throw RuntimeError("simspark: no socket: " + std::string(std::strerror(errno)));
+    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0) break;
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (std::chrono::steady_clock::now() > deadline)
+      throw RuntimeError("simspark: cannot connect to " + where_ + " (" + std::strerror(error) +
+                         "): is rcssserver3d running there?");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const int one = 1;
+  ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // one small message per cycle
+}
+
+TcpConnection::~TcpConnection() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TcpConnection::send(std::string_view payload) {
+  const std::string frame = encodeFrame(payload);
+  std::size_t sent = 0;
+  while (sent < frame.size()) {
+    const ssize_t n = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw RuntimeError("simspark: the server at " + where_ + " closed the connection (sending)");
+    sent += static_cast<std::size_t>(n);
+  }
+}
+
+std::string TcpConnection::receive() {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s_);
+  char buffer[65536];
+  while (true) {
+    if (auto message = decoder_.next()) return *message;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0)
+      throw RuntimeError("simspark: the server at " + where_ + " said nothing for " + std::to_string(timeout_s_) +
+                         " s: it hangs");
+    pollfd p{fd_, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw RuntimeError("simspark: the server at " + where_ + " closed the connection");
+    decoder_.feed(buffer, static_cast<std::size_t>(n));
+  }
+}
+
+std::optional<std::string> TcpConnection::receiveIfReady() {
+  char buffer[65536];
+  while (true) {
+    if (auto message = decoder_.next()) return message;
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0) return std::nullopt;
+    const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw RuntimeError("simspark: the server at " + where_ + " closed the connection");
+    decoder_.feed(buffer, static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace skillforge::simspark

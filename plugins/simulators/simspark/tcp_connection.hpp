@@ -1,0 +1,37 @@
+// One TCP connection to a SimSpark port, speaking length-framed messages, with a timeout on
+// every wait so that a hung server is an error and not a hang.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "framing.hpp"
+
+namespace skillforge::simspark {
+
+class TcpConnection {
+ public:
+  // Throws RuntimeError naming host:port when nothing listens there within connect_timeout_s;
+  // every later wait for a message has timeout_s.
+  TcpConnection(const std::string& host, int port, double connect_timeout_s, double timeout_s);
+  ~TcpConnection();
+  TcpConnection(const TcpConnection&) = delete;
+  TcpConnection& operator=(const TcpConnection&) = delete;
+
+  void send(std::string_view payload);
+  // The next message. Throws RuntimeError when the server closes the connection or says nothing
+  // within the timeout.
+  std::string receive();
+  // A message if one has arrived already; never waits.
+  std::optional<std::string> receiveIfReady();
+  const std::string& where() const { return where_; }
+
+ private:
+  int fd_ = -1;
+  double timeout_s_;
+  std::string where_;  // "127.0.0.1:3100"
+  FrameDecoder decoder_;
+};
+
+}  // namespace skillforge::simspark
