@@ -84,7 +84,16 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
       executor.set("threads", *threads);
     }
   }
-  take(config, "serverRestartTime");
+  // The thesis restarted its SimSpark server now and then: so does the simspark simulator. The
+  // embedded one has no server, and the key means nothing to it.
+  if (std::optional<Value> restart = take(config, "serverRestartTime")) {
+    const Value* simulator = config.find("simulator");
+    const Value* name = simulator && simulator->is(Value::Type::Group) ? simulator->find("name") : nullptr;
+    if (name && name->is(Value::Type::String) && name->asString() == "simspark" && !simulator->find("serverRestartTime")) {
+      restart->path = "simulator.serverRestartTime";
+      groupOf(config, "simulator").set("serverRestartTime", *restart);
+    }
+  }
   if (config.find("algorithm")) groupOf(config, "algorithm");  // a string name becomes a group
   if (config.find("objective")) groupOf(config, "objective");  // "sideKick" becomes { name = "sideKick"; }
 
