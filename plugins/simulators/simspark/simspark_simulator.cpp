@@ -8,6 +8,7 @@
 //   simulator = { name = "simspark"; server = "connect"; host = "127.0.0.1"; agentPort = 3100; monitorPort = 3200; };
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -54,7 +55,7 @@ class SimsparkSimulator final : public Simulator {
         start_timeout_s_(c.settings.real("startTimeout")), restart_after_s_(c.settings.real("serverRestartTime")) {
     const Value& mode = c.settings.at("server");
     if (mode.asString() == "start") {
-      server_ = std::make_unique<ServerProcess>(c.settings.text("serverCommand"), c.settings.text("serverSettings"));
+      server_ = std::make_unique<ServerProcess>(c.settings.text("serverCommand"), besideConfig(c.settings.at("serverSettings")));
       host_ = "127.0.0.1";
     } else if (mode.asString() == "connect") {
       host_ = c.settings.text("host");
@@ -117,6 +118,13 @@ class SimsparkSimulator final : public Simulator {
   GroundTruth groundTruth() const override { return truth_; }
 
  private:
+  // A folder named in a config, relative to that config's folder.
+  static std::filesystem::path besideConfig(const Value& value) {
+    const std::filesystem::path given = value.asString();
+    if (given.empty() || given.is_absolute() || value.where.file.empty()) return given;
+    return std::filesystem::path(value.where.file).parent_path() / given;
+  }
+
   // The agent first: with an agent in sync mode the server steps only on (syn), so the monitor
   // that connects next is not flooded by a free-running server. A server just started gets
   // startTimeout to accept: connecting is the readiness probe.
