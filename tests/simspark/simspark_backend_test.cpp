@@ -42,6 +42,7 @@ struct FakeServer {
   pid_t pid = -1;
 
   explicit FakeServer(const std::filesystem::path& dir, int die_after = -1) : log(dir / "server.log") {
+    while (monitor_port == agent_port) monitor_port = freePort();
     pid = ::fork();
     if (pid == 0) {
       const std::string a = std::to_string(agent_port), m = std::to_string(monitor_port), d = std::to_string(die_after);
