@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+extern char** environ;
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -91,25 +93,33 @@ void ServerProcess::start() {
   for (const std::string& a : {std::string("--agent-port"), std::to_string(agent_port_), std::string("--server-port"),
                                std::to_string(monitor_port_)})
     args.push_back(a);
+  // Everything the child needs is made before fork(): a worker thread may hold the allocator's
+  // lock at that moment, so the child only calls async-signal-safe functions until execve.
+  std::vector<char*> c_args;
+  for (std::string& a : args) c_args.push_back(a.data());
+  c_args.push_back(nullptr);
+  std::vector<std::string> env = {"HOME=" + home_.string()};
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "HOME=", 5) != 0) env.emplace_back(*e);
+  std::vector<char*> c_env;
+  for (std::string& e : env) c_env.push_back(e.data());
+  c_env.push_back(nullptr);
+  const std::string home = home_.string(), log_file = (home_ / "server.log").string();
   const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw RuntimeError("simspark: cannot start " + argv_[0] + ": " + std::strerror(errno));
   if (pid_ == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive SkillForge, even when it is killed
-    if (::getppid() != parent) std::_Exit(1);
+    if (::getppid() != parent) ::_exit(1);
     ::setpgid(0, 0);  // a Ctrl-C for SkillForge is not the server's: SkillForge stops it
-    ::setenv("HOME", home_.c_str(), 1);
-    if (::chdir(home_.c_str()) != 0) std::_Exit(126);
-    const int log = ::open("server.log", O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (::chdir(home.c_str()) != 0) ::_exit(126);
+    const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (log >= 0) {
       ::dup2(log, STDOUT_FILENO);
       ::dup2(log, STDERR_FILENO);
     }
-    std::vector<char*> c_args;
-    for (std::string& a : args) c_args.push_back(a.data());
-    c_args.push_back(nullptr);
-    ::execv(c_args[0], c_args.data());
-    std::_Exit(127);
+    ::execve(c_args[0], c_args.data(), c_env.data());
+    ::_exit(127);
   }
   started_ = std::chrono::steady_clock::now();
 }
