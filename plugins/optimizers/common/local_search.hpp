@@ -10,6 +10,8 @@
 
 #include <skillforge/skillforge.hpp>
 
+#include "neighbourhood.hpp"
+
 namespace skillforge::optimizers {
 
 struct Scored {
@@ -77,6 +79,17 @@ inline std::size_t bestIndex(const std::vector<double>& fitness) {
   for (std::size_t i = 1; i < fitness.size(); ++i)
     if (fitness[i] > fitness[best]) best = i;
   return best;
+}
+
+// Hill climbing's move, hcr's and tabu's: to the best of the batch if it beats the current
+// solution (the first batch, the start, always); the step adaptation learns whether it did.
+inline void climb(Incumbent& current, bool& started, StepAdaptation& adaptation,
+                  const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) {
+  const std::size_t b = bestIndex(fitness);
+  const bool improved = fitness[b] > current.fitness;
+  if (!started || improved) current.reset(candidates[b], fitness[b]);
+  if (started) adaptation.record(improved);
+  started = true;
 }
 
 inline std::string describe(double fitness) {

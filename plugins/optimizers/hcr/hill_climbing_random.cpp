@@ -29,11 +29,7 @@ class HillClimbingRandom final : public Optimizer {
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
     if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
-    const std::size_t b = bestIndex(fitness);
-    const bool improved = fitness[b] > current_.fitness;
-    if (!started_ || improved) current_.reset(candidates[b], fitness[b]);
-    if (started_) adaptation_.record(improved);
-    started_ = true;
+    climb(current_, started_, adaptation_, candidates, fitness);
   }
 
   std::string status() const override {

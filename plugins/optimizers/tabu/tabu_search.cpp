@@ -64,11 +64,7 @@ class TabuSearch final : public Optimizer {
       tabu_.push_back(x);
       if (tabu_.size() > listsize_) tabu_.pop_front();
     }
-    const std::size_t b = bestIndex(fitness);
-    const bool improved = fitness[b] > current_.fitness;
-    if (!started_ || improved) current_.reset(candidates[b], fitness[b]);
-    if (started_) adaptation_.record(improved);
-    started_ = true;
+    climb(current_, started_, adaptation_, candidates, fitness);
   }
 
   std::string status() const override {
