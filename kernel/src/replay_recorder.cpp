@@ -15,11 +15,8 @@ void ReplayRecorder::record(const Simulator& simulator, const Perception& percep
     replay_.bodies = simulator.bodyModels();
     replay_.cycle_s = simulator.cycle_s();
   }
-  if (replay_.frames.empty() || perception.time_s < last_time_s_ || !next_label_.empty()) {
-    std::string label = next_label_.empty() ? "experiment " + std::to_string(replay_.segments.size() + 1) : next_label_;
-    replay_.segments.push_back({replay_.frames.size(), std::move(label)});
-    next_label_.clear();
-  }
+  if (replay_.frames.empty() || perception.time_s < last_time_s_)
+    replay_.segments.push_back({replay_.frames.size(), "experiment " + std::to_string(replay_.segments.size() + 1)});
   last_time_s_ = perception.time_s;
   ReplayFrame frame{perception.time_s, truth.ball_position_m, simulator.bodyPoses()};
   if (frame.bodies.size() != replay_.bodies.size()) frame.bodies.clear();  // a simulator that cannot tell

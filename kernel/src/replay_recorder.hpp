@@ -15,15 +15,12 @@ class ReplayRecorder {
  public:
   explicit ReplayRecorder(std::string title);
   CycleObserver observer();
-  // Names the segment the next recorded cycle starts (default: "experiment N").
-  void nameNextSegment(std::string label) { next_label_ = std::move(label); }
   const Replay& replay() const { return replay_; }
   void write(const std::filesystem::path& file) const { writeReplay(replay_, file); }
 
  private:
   void record(const Simulator& simulator, const Perception& perception, const GroundTruth& truth);
   Replay replay_;
-  std::string next_label_;
   double last_time_s_ = -1;
 };
 
