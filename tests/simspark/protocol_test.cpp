@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "agent_messages.hpp"
+#include "capture_transcript.hpp"
 #include "csv.hpp"
 #include "framing.hpp"
 #include "monitor_commands.hpp"
@@ -24,17 +25,11 @@ using namespace skillforge::simspark;
 
 const std::string kCaptures = std::string(kSourceDir) + "/tests/data/simspark-captures/";
 
-struct Line {
-  char from;  // 'S' server, 'C' client
-  std::string payload;
-};
+using Line = TranscriptLine;
 
 std::vector<Line> transcript(const std::string& file) {
-  std::ifstream in(kCaptures + file);
-  EXPECT_TRUE(in) << file;
-  std::vector<Line> out;
-  for (std::string line; std::getline(in, line);)
-    if (line.size() > 2 && (line[0] == 'S' || line[0] == 'C') && line[1] == ':') out.push_back({line[0], line.substr(2)});
+  std::vector<Line> out = readTranscript(kCaptures + file);
+  EXPECT_FALSE(out.empty()) << file;
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "agent_messages.hpp"
+#include "capture_transcript.hpp"
 #include "plugin_objects.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
@@ -79,21 +80,13 @@ std::unique_ptr<Simulator> connect(const FakeServer& server, kernel::PluginRegis
   return kernel::makeSimulator(*selected.plugin, SimulatorContext{settings, 1});
 }
 
-std::vector<std::string> recordedPercepts() {
-  std::ifstream in(kCaptures + "/agent_motion_300cycles.txt");
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("S:", 0) == 0) out.push_back(line.substr(2));
-  return out;
-}
-
 TEST(SimsparkBackend, HandshakeLockStepCyclesAndPerception) {
   const auto dir = testDir();
   FakeServer server(dir);
   kernel::PluginRegistry registry{{std::filesystem::path(kPluginDir)}};
   Settings settings;
   auto sim = connect(server, registry, settings);
-  const auto recorded = recordedPercepts();
+  const auto recorded = serverMessages(kCaptures + "/agent_motion_300cycles.txt");
   JointVelocities command{};
   command[kJoints.size() - 3] = 0.5;  // rle4
   for (int k = 0; k < 60; ++k) {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "capture_transcript.hpp"
 #include "framing.hpp"
 #include "sexp.hpp"
 
@@ -33,14 +34,11 @@ using namespace skillforge::simspark;
 namespace {
 
 std::vector<std::string> serverLines(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) {
-    std::cerr << "fake_simspark_server: cannot read " << file << '\n';
+  std::vector<std::string> out = skillforge::test::serverMessages(file);
+  if (out.empty()) {
+    std::cerr << "fake_simspark_server: no server messages in " << file << '\n';
     std::exit(2);
   }
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("S:", 0) == 0) out.push_back(line.substr(2));
   return out;
 }
 
