@@ -14,6 +14,7 @@
 #include "agent_messages.hpp"
 #include "capture_transcript.hpp"
 #include "plugin_objects.hpp"
+#include "tcp_connection.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
 #include "run_command.hpp"
@@ -23,27 +24,14 @@ namespace {
 
 const std::string kCaptures = std::string(kSourceDir) + "/tests/data/simspark-captures";
 
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t size = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size);
-  const int port = ntohs(a.sin_port);
-  ::close(fd);
-  return port;
-}
-
 // The protocol test server on two free ports, for one test.
 struct FakeServer {
-  int agent_port = freePort(), monitor_port = freePort();
+  int agent_port = simspark::freeLoopbackPort(), monitor_port = simspark::freeLoopbackPort();
   std::filesystem::path log;
   pid_t pid = -1;
 
   explicit FakeServer(const std::filesystem::path& dir, int die_after = -1) : log(dir / "server.log") {
-    while (monitor_port == agent_port) monitor_port = freePort();
+    while (monitor_port == agent_port) monitor_port = simspark::freeLoopbackPort();
     pid = ::fork();
     if (pid == 0) {
       const std::string a = std::to_string(agent_port), m = std::to_string(monitor_port), d = std::to_string(die_after);
@@ -163,7 +151,7 @@ TEST(SimsparkBackend, AServerThatDiesEndsTheExperimentWithAClearReason) {
 
 TEST(SimsparkBackend, NoServerIsAOneLineErrorSayingWhere) {
   const auto dir = testDir();
-  const int port = freePort();
+  const int port = simspark::freeLoopbackPort();
   const auto config = writeConfig(dir, "run.cfg",
       "name = \"stand\";\nsimulator = { name = \"simspark\"; server = \"connect\"; agentPort = " + std::to_string(port) +
       "; timeout = 0.3; };\nbehaviour = { file = \"" + std::string(kSourceDir) + "/behaviors/stand.xml\"; };\n");

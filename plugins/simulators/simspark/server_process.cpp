@@ -1,13 +1,9 @@
 #include "server_process.hpp"
 
-#include <netinet/in.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-extern char** environ;
 
 #include <cerrno>
 #include <cstdlib>
@@ -18,24 +14,14 @@ extern char** environ;
 
 #include <skillforge/error.hpp>
 
+#include "tcp_connection.hpp"
+
+extern char** environ;  // the parent's environment, copied for the server
+
 namespace skillforge::simspark {
 namespace {
 
 namespace fs = std::filesystem;
-
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t size = sizeof a;
-  if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) != 0)
-    throw RuntimeError("simspark: no free port on 127.0.0.1: " + std::string(std::strerror(errno)));
-  const int port = ntohs(a.sin_port);
-  ::close(fd);
-  return port;
-}
 
 std::string onPath(const std::string& program) {
   if (program.find('/') != std::string::npos) return fs::exists(program) ? program : "";
@@ -86,8 +72,8 @@ void ServerProcess::start() {
     home_ = pattern;
     if (!settings_dir_.empty()) fs::copy(settings_dir_, home_ / ".simspark", fs::copy_options::recursive);
   }
-  agent_port_ = freePort();
-  do monitor_port_ = freePort();
+  agent_port_ = freeLoopbackPort();
+  do monitor_port_ = freeLoopbackPort();
   while (monitor_port_ == agent_port_);
   std::vector<std::string> args = argv_;
   for (const std::string& a : {std::string("--agent-port"), std::to_string(agent_port_), std::string("--server-port"),

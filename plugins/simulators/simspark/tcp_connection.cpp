@@ -16,6 +16,21 @@
 
 namespace skillforge::simspark {
 
+int freeLoopbackPort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) throw RuntimeError("simspark: no socket: " + std::string(std::strerror(errno)));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t size = sizeof a;
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+                     ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) == 0;
+  const int error = errno;
+  ::close(fd);
+  if (!bound) throw RuntimeError("simspark: no free port on 127.0.0.1: " + std::string(std::strerror(error)));
+  return ntohs(a.sin_port);
+}
+
 TcpConnection::TcpConnection(const std::string& host, int port, double connect_timeout_s, double timeout_s)
     : timeout_s_(timeout_s), where_(host + ":" + std::to_string(port)) {
   sockaddr_in address{};

@@ -10,6 +10,9 @@
 
 namespace skillforge::simspark {
 
+// A TCP port on 127.0.0.1 that nothing listens on now (the system's choice). Throws RuntimeError.
+int freeLoopbackPort();
+
 class TcpConnection {
  public:
   // Throws RuntimeError naming host:port when nothing listens there within connect_timeout_s;
