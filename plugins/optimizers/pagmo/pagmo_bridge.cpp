@@ -104,10 +104,8 @@ struct BridgedProblem {
 class PagmoBridge final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    std::string names;
-    for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : " | ") + a.name;
     return {
-        {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + names},
+        {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + algorithmNames(" | ")},
         {"popSize", Value(0), "population size (0: the algorithm's default; 4 + 3 ln n for cmaes and xnes)", 0, 100000},
         {"annealingEvaluations", Value(0),
          "sa_corana: evaluations one annealing schedule spends (0: pagmo's default, 200 x parameters)", 0, 1e12},
@@ -120,7 +118,7 @@ class PagmoBridge final : public Optimizer {
     info_ = findPagmoAlgorithm(algorithm.asString());
     if (info_ == nullptr)
       throw InputError(algorithm.where.describe() + ": unknown pagmoAlgorithm '" + algorithm.asString() +
-                       "' (available: " + algorithmNames() + ")");
+                       "' (available: " + algorithmNames(", ") + ")");
     annealing_evaluations_ = static_cast<std::size_t>(c.settings.integer("annealingEvaluations"));
     const Value& pop = c.settings.at("popSize");
     population_ = static_cast<unsigned>(pop.asInt());
@@ -157,9 +155,9 @@ class PagmoBridge final : public Optimizer {
   }
 
  private:
-  static std::string algorithmNames() {
+  static std::string algorithmNames(const std::string& separator) {
     std::string names;
-    for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : ", ") + a.name;
+    for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : separator) + a.name;
     return names;
   }
 
