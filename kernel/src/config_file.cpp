@@ -16,6 +16,17 @@ std::string formatNumber(double v) {
   return out.str();
 }
 
+// The file a setting was read from: an @include'd file's settings name it (libconfig gives its
+// name as written, relative to the including file's folder), so their lines and relative paths
+// are right.
+std::string sourceFile(const libconfig::Setting& s, const std::string& file) {
+  const char* source = s.getSourceFile();
+  if (!source || file == source) return file;
+  const std::filesystem::path included(source);
+  if (included.is_absolute()) return included.string();
+  return (std::filesystem::path(file).parent_path() / included).string();
+}
+
 Value convert(const libconfig::Setting& s, const std::string& file, const std::string& path) {
   Value v;
   switch (s.getType()) {
@@ -54,7 +65,7 @@ Value convert(const libconfig::Setting& s, const std::string& file, const std::s
       throw InputError(file + ":" + std::to_string(s.getSourceLine()) + ": '" + path +
                        "' has a type SkillForge does not read");
   }
-  v.where = {file, static_cast<int>(s.getSourceLine())};
+  v.where = {sourceFile(s, file), static_cast<int>(s.getSourceLine())};
   v.path = path;
   return v;
 }
@@ -89,6 +100,9 @@ void checkType(const Value& value, const SettingSpec& spec) {
 Settings readConfigFile(const std::filesystem::path& file) {
   const std::string name = file.string();
   libconfig::Config config;
+  // @include "other.cfg" is relative to the including file, like every path in a config.
+  const std::string folder = file.parent_path().empty() ? "." : file.parent_path().string();
+  config.setIncludeDir(folder.c_str());
   try {
     config.readFile(name.c_str());
   } catch (const libconfig::FileIOException&) {

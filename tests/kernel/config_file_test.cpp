@@ -103,3 +103,12 @@ TEST_F(ConfigFile, RelativePathsAreRelativeToTheConfig) {
   EXPECT_EQ(resolveConfigPath(s.at("behavior")), dir / "kicks/side.xml");
   EXPECT_EQ(resolveConfigPath(s.at("abs")), std::filesystem::path("/x/y"));
 }
+
+TEST_F(ConfigFile, AnIncludedFileIsRelativeToTheIncludingOneAndNamedInErrors) {
+  std::filesystem::create_directories(dir / "sub");
+  test::writeConfig(dir / "sub", "shared.inc", "# shared\nbehaviour = \"walk.xml\";\npopSize = 1;\n");
+  const Settings s = readConfigFile(test::writeConfig(dir / "sub", "c.cfg", "@include \"shared.inc\"\nname = \"x\";\n"));
+  EXPECT_EQ(resolveConfigPath(s.at("behaviour")), dir / "sub" / "walk.xml");
+  EXPECT_EQ(s.at("popSize").where.describe(), (dir / "sub" / "shared.inc").string() + ":3");
+  EXPECT_EQ(s.at("name").where.describe(), (dir / "sub" / "c.cfg").string() + ":2");
+}
