@@ -61,7 +61,9 @@ SettingsSchema ExperimentProtocol::schema() {
       {"stabilizationTimeout", Value(3.0), "with useGyroStabilization: give up waiting after this, s", 0.02, 60},
       {"waitAfter", Value(3.0), "seconds to wait after the behaviour before collecting the data", 0, 60},
       {"endWhenStill", Value(true), "end waitAfter early once the ball and the agent are still"},
-      {"maxBehaviourTime", Value(20.0), "a behaviour still running after this many seconds fails", 0.02, 600},
+      {"repeat", Value(1), "runs of the behaviour one after another (a walk of one cycle: how many cycles)", 1, 10000},
+      {"endOnFall", Value(false), "end the experiment as soon as the agent falls (a walk: the rest would be wasted)"},
+      {"maxBehaviourTime", Value(20.0), "a behaviour still running after this many seconds fails (all its repeats together)", 0.02, 3600},
       {"prepare", Value(""), "a behaviour file run right after the beam to reach the starting pose "
                              "(relative to this config; empty: none)"},
       {"controllerGain", Value(20.0), "the joint controller's default kp, 1/s", 0, 1000},
@@ -86,6 +88,8 @@ ExperimentProtocol ExperimentProtocol::fromSettings(const Settings& s) {
   p.wait_after_s = s.real("waitAfter");
   p.end_when_still = s.flag("endWhenStill");
   p.max_behaviour_s = s.real("maxBehaviourTime");
+  p.repeat = static_cast<int>(s.integer("repeat"));
+  p.end_on_fall = s.flag("endOnFall");
   p.controller.kp = s.real("controllerGain");
   return p;
 }
@@ -134,20 +138,24 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     data.agent_final_orientation_deg = initial.torso_heading_deg;
 
     behaviour_start = sim.perception().time_s;
-    behaviour.start(sim.perception());
-    while (!behaviour.finished()) {
-      if (sim.perception().time_s - *behaviour_start > protocol.max_behaviour_s) {
-        data.failure = "the behaviour did not finish within maxBehaviourTime = " +
-                       std::to_string(protocol.max_behaviour_s) + " s";
-        break;
+    const auto fallen_and_done = [&] { return data.fell && protocol.end_on_fall; };
+    for (int run = 0; run < protocol.repeat && data.failure.empty() && !fallen_and_done(); ++run) {
+      behaviour.start(sim.perception());
+      while (!behaviour.finished()) {
+        if (sim.perception().time_s - *behaviour_start > protocol.max_behaviour_s) {
+          data.failure = "the behaviour did not finish within maxBehaviourTime = " +
+                         std::to_string(protocol.max_behaviour_s) + " s";
+          break;
+        }
+        sim.step(controller.command(behaviour.execute(sim.perception()), sim.perception(), h));
+        data.fell = data.fell || sim.groundTruth().fallen;
+        if (fallen_and_done()) break;
       }
-      sim.step(controller.command(behaviour.execute(sim.perception()), sim.perception(), h));
-      data.fell = data.fell || sim.groundTruth().fallen;
     }
     data.behaviour_duration_s = sim.perception().time_s - *behaviour_start;
     behaviour_start.reset();
 
-    for (double t = h / 2; data.failure.empty() && t < protocol.wait_after_s; t += h) {
+    for (double t = h / 2; data.failure.empty() && !fallen_and_done() && t < protocol.wait_after_s; t += h) {
       sim.step(controller.hold(sim.perception(), h));
       const GroundTruth now = sim.groundTruth();
       data.fell = data.fell || now.fallen;

@@ -27,6 +27,8 @@ struct ExperimentProtocol {
   double stabilization_timeout_s = 3.0;
   double wait_after_s = 3.0;
   bool end_when_still = true;       // end the wait after early once ball and agent are still
+  int repeat = 1;                   // the behaviour runs this many times in a row (walk cycles)
+  bool end_on_fall = false;         // stop the experiment at the first fall
   double max_behaviour_s = 20.0;    // a behaviour that does not finish by then fails
   JointControllerDefaults controller;
 
