@@ -21,7 +21,7 @@ std::string skillPluginForBehaviour(const std::filesystem::path& file) {
   const char* type = root ? root->Attribute("type") : nullptr;
   if (!type || !*type)
     throw InputError(name + ":" + std::to_string(root ? root->GetLineNum() : 1) +
-                     ": the root element needs type=\"SlotBehavior\", \"StepBehavior\" or \"CPGBehavior\"");
+                     ": the root element needs type=\"SlotBehavior\", \"StepBehavior\", \"CPGBehavior\" or \"GaitBehavior\"");
   std::string model = type;
   const std::string suffix = "Behavior";
   if (model.size() > suffix.size() && model.compare(model.size() - suffix.size(), suffix.size(), suffix) == 0)

@@ -47,9 +47,24 @@ TEST_F(BadBehaviour, NegativeOrZeroDurations) {
             std::string::npos);
 }
 
+TEST_F(BadBehaviour, AGaitWithAnUnknownAttributeOrAValueOutOfReach) {
+  const auto gait = [](const std::string& attributes) {
+    return "<behavior name=\"G\" type=\"GaitBehavior\" cycles=\"1\">\n<gait " + attributes + "/></behavior>";
+  };
+  EXPECT_NE(errorOf("gait", gait("stepLength=\"2\"")).find(":2: <gait> has no attribute 'stepLength' (it has: stepTime, stepX"),
+            std::string::npos);
+  EXPECT_NE(errorOf("gait", gait("hipHeight=\"25\"")).find("hipHeight = 25 is outside [14, 21.5] (cm, ankles below the hips)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("gait", "<behavior name=\"G\" type=\"GaitBehavior\"/>").find("needs a <gait .../> element"),
+            std::string::npos);
+  EXPECT_NE(errorOf("gait", "<behavior name=\"G\" type=\"GaitBehavior\" cycles=\"1.5\"><gait/></behavior>")
+                .find("cycles must be a whole number"),
+            std::string::npos);
+}
+
 TEST_F(BadBehaviour, AnotherOrUnknownBehaviourType) {
   EXPECT_NE(errorOf("slot", "<behavior name=\"K\" type=\"StepBehavior\"/>")
-                .find("behaviour type 'StepBehavior', but this model reads 'SlotBehavior' (known types: StepBehavior, SlotBehavior, CPGBehavior)"),
+                .find("behaviour type 'StepBehavior', but this model reads 'SlotBehavior' (known types: StepBehavior, SlotBehavior, CPGBehavior, GaitBehavior)"),
             std::string::npos);
   EXPECT_NE(errorOf("slot", "<behavior name=\"K\" type=\"WalkBehavior\"/>").find("behaviour type 'WalkBehavior'"), std::string::npos);
   EXPECT_NE(errorOf("slot", "<kick name=\"K\"/>").find("the root element must be <behavior"), std::string::npos);

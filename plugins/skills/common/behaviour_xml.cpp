@@ -50,7 +50,7 @@ BehaviourXml::BehaviourXml(const std::string& file, const std::string& type)
     throw InputError(where(*behaviour) + ": <behavior> needs type=\"" + type + "\"");
   if (type != found_type)
     throw InputError(where(*behaviour) + ": behaviour type '" + found_type + "', but this model reads '" +
-                     type + "' (known types: StepBehavior, SlotBehavior, CPGBehavior)");
+                     type + "' (known types: StepBehavior, SlotBehavior, CPGBehavior, GaitBehavior)");
   if (!behaviour->Attribute("name") || !*behaviour->Attribute("name"))
     throw InputError(where(*behaviour) + ": <behavior> needs a name=\"...\"");
 }
