@@ -10,6 +10,10 @@ find_package(tinyxml2 CONFIG REQUIRED)
 # The kernel as a library, so that tests exercise the same code the executable runs.
 add_library(skillforge_kernel STATIC
   src/behaviour_file.cpp
+  src/behaviour_loader.cpp
+  src/sequence_skill.cpp
+  src/calibration.cpp
+  src/plan_execution.cpp
   src/benchmark_problem.cpp
   src/config_file.cpp
   src/csv.cpp
@@ -65,7 +69,8 @@ add_executable(skillforge
   app/command_run.cpp
   app/command_plan.cpp
   app/command_fidelity.cpp
-  app/command_view.cpp)
+  app/command_view.cpp
+  app/command_calibrate.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

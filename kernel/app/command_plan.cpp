@@ -1,54 +1,103 @@
-// skillforge plan CONFIG [--json] [--out DIR]: plan a behaviour sequence, print it and draw it.
+// skillforge plan CONFIG [--json] [--out DIR] [--execute] [--record FILE]: plan a behaviour
+// sequence, print it and draw it; with --execute, run it on the simulator, replanning.
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
+#include <cmath>
 
 #include "commands.hpp"
+#include "plan_execution.hpp"
 #include "plan_job.hpp"
+#include "replay_recorder.hpp"
 #include "plan_replay.hpp"
 #include "plan_svg.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {
 
+namespace {
+
+void printPlan(const kernel::PlanOutcome& plan, const std::filesystem::path& picture) {
+  std::cout << (plan.reached_goal ? "plan" : "no plan reaches the goal; the plan nearest to it") << ": ";
+  for (std::size_t i = 0; i < plan.actions.size(); ++i) std::cout << (i ? " " : "") << plan.actions[i];
+  std::cout << '\n' << std::fixed << std::setprecision(3)
+            << "predicted duration  " << plan.predicted_duration_s << " s (" << plan.actions.size() << " actions)\n"
+            << "predicted final pose (" << plan.final_pose.x_m << ", " << plan.final_pose.y_m << ") m, "
+            << plan.final_pose.theta_deg << " deg; error " << plan.position_error_m << " m, "
+            << plan.orientation_error_deg << " deg\n"
+            << "expanded            " << plan.expanded << " states in " << plan.planning_time_ms << " ms\n"
+            << "picture             " << picture.string() << '\n';
+}
+
+}  // namespace
+
 void addPlanCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plan", "Plan the behaviours that bring the agent to a pose, and draw the plan");
   struct Args {
     std::string config, out, record;
-    bool json = false;
+    bool json = false, execute = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the plan config")->required();
   cmd->add_flag("--json", args->json, "print the plan as JSON");
   cmd->add_option("--out", args->out, "where trajectory.svg goes (default: runs/<name>)");
-  cmd->add_option("--record", args->record, "record the plan as a replay for `skillforge view` (the predicted poses)");
+  cmd->add_flag("--execute", args->execute,
+                "execute the plan on the simulator of the config's `execution` group, replanning as it goes");
+  cmd->add_option("--record", args->record,
+                  "record a replay for `skillforge view`: the predicted poses, or with --execute the simulation");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::PlanJob job(args->config, registry);
+    // An execution's behaviours and simulator are checked before anything is written.
+    std::optional<kernel::PlanExecutor> executor;
+    if (args->execute) executor.emplace(job, registry);
     const kernel::PlanOutcome plan = job.plan();
     const std::filesystem::path dir =
         args->out.empty() ? std::filesystem::path("runs") / job.name() : std::filesystem::path(args->out);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    std::ofstream svg(dir / "trajectory.svg");
-    if (!svg) throw InputError((dir / "trajectory.svg").string() + ": cannot write the picture");
-    svg << kernel::renderPlanSvg(job.spec(), plan, job.name() + " (" + job.searchName() + ")");
-    if (!args->record.empty()) kernel::writeReplay(kernel::planReplay(job, plan), args->record);
-    if (args->json) {
-      std::cout << kernel::toJson(plan).dump(2) << '\n';
-    } else {
-      std::cout << (plan.reached_goal ? "plan" : "no plan reaches the goal; the plan nearest to it") << ": ";
-      for (std::size_t i = 0; i < plan.actions.size(); ++i) std::cout << (i ? " " : "") << plan.actions[i];
-      std::cout << '\n' << std::fixed << std::setprecision(3)
-                << "predicted duration  " << plan.predicted_duration_s << " s (" << plan.actions.size() << " actions)\n"
-                << "predicted final pose (" << plan.final_pose.x_m << ", " << plan.final_pose.y_m << ") m, "
-                << plan.final_pose.theta_deg << " deg; error " << plan.position_error_m << " m, "
-                << plan.orientation_error_deg << " deg\n"
-                << "expanded            " << plan.expanded << " states in " << plan.planning_time_ms << " ms\n"
-                << "picture             " << (dir / "trajectory.svg").string() << '\n';
+    const std::filesystem::path picture = dir / "trajectory.svg";
+    std::ofstream svg(picture);
+    if (!svg) throw InputError(picture.string() + ": cannot write the picture");
+    const std::string title = job.name() + " (" + job.searchName() + ")";
+    if (!args->execute) {
+      svg << kernel::renderPlanSvg(job.spec(), plan, title);
+      if (!args->record.empty()) kernel::writeReplay(kernel::planReplay(job, plan), args->record);
+      if (args->json) std::cout << kernel::toJson(plan).dump(2) << '\n';
+      else printPlan(plan, picture);
+      exit_code = 0;
+      return;
     }
-    exit_code = 0;
+    kernel::ReplayRecorder recorder(title + ", executed");
+    const kernel::ExecutionOutcome run = executor->execute(job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer());
+    std::ostringstream summary;
+    summary << std::fixed << std::setprecision(1) << "executed in " << run.duration_s << " s, " << run.executed.size()
+            << " behaviours, " << run.replans << " replans, final error " << std::setprecision(2) << run.position_error_m
+            << " m " << std::setprecision(1) << run.orientation_error_deg << " deg" << (run.fell ? ", FELL" : "");
+    svg << kernel::renderPlanSvg(job.spec(), plan, title, &run.path, summary.str());
+    if (!args->record.empty()) {
+      kernel::Replay replay = recorder.replay();
+      kernel::addPlanOverlay(replay, job.spec(), plan);
+      kernel::writeReplay(replay, args->record);
+    }
+    if (args->json) {
+      std::cout << nlohmann::ordered_json{{"plan", kernel::toJson(plan)}, {"execution", kernel::toJson(run)}}.dump(2) << '\n';
+    } else {
+      printPlan(plan, picture);
+      std::cout << std::fixed << std::setprecision(3) << (run.reached_goal ? "executed: goal reached" : "executed: goal NOT reached: " + run.failure) << '\n'
+                << "executed duration   " << run.duration_s << " s (" << run.executed.size() << " behaviours, "
+                << run.replans << " replans)\n"
+                << "final pose          (" << run.final_pose.x_m << ", " << run.final_pose.y_m << ") m, "
+                << run.final_pose.theta_deg << " deg; error " << run.position_error_m << " m, "
+                << run.orientation_error_deg << " deg\n"
+                << "fell                " << (run.fell ? "yes" : "no") << '\n';
+      if (std::isfinite(run.min_obstacle_distance_m))
+        std::cout << "nearest obstacle    " << run.min_obstacle_distance_m << " m (agent centre to obstacle centre)\n";
+    }
+    exit_code = run.reached_goal ? 0 : 1;
   });
 }
 

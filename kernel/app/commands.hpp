@@ -13,5 +13,6 @@ void addRunCommand(CLI::App& app, int& exit_code);
 void addPlanCommand(CLI::App& app, int& exit_code);
 void addFidelityCommand(CLI::App& app, int& exit_code);
 void addViewCommand(CLI::App& app, int& exit_code);
+void addCalibrateCommand(CLI::App& app, int& exit_code);
 
 }  // namespace skillforge::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addPlanCommand(app, exit_code);
   skillforge::cli::addFidelityCommand(app, exit_code);
   skillforge::cli::addViewCommand(app, exit_code);
+  skillforge::cli::addCalibrateCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

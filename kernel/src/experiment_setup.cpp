@@ -1,6 +1,7 @@
 #include "experiment_setup.hpp"
 
 #include "behaviour_file.hpp"
+#include "behaviour_loader.hpp"
 #include "config_file.hpp"
 #include "plugin_objects.hpp"
 
@@ -52,18 +53,7 @@ ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registr
   protocol_ = ExperimentProtocol::fromSettings(experiment);
   num_exp_ = static_cast<int>(experiment.integer("numExp"));
   const Value& prepare = experiment.at("prepare");
-  if (!prepare.asString().empty()) {
-    const fs::path prepare_file = resolveConfigPath(prepare);
-    Value group = Value::group();
-    group.where = prepare.where;
-    group.path = prepare.path;
-    Value file_value(prepare_file.string());
-    file_value.where = prepare.where;
-    group.set("file", file_value);
-    prepare_skill_ = selectSkillModel(registry, group, prepare_file);
-    const std::string prepare_path = prepare_file.string();
-    prepare_ = makeSkillModel(*prepare_skill_.plugin, SkillModelContext{prepare_skill_.settings, prepare_path});
-  }
+  if (!prepare.asString().empty()) prepare_ = loadBehaviour(registry, resolveConfigPath(prepare), prepare);
   makeSimulator(0);  // bad simulator settings fail here, before any work
 }
 
@@ -79,7 +69,7 @@ ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector&
   for (int attempt = 1;; ++attempt) {
     const std::unique_ptr<Skill> skill = behaviour_->build(values);
     std::unique_ptr<Skill> prepare;
-    if (prepare_) prepare = prepare_->build(initialPoint(prepare_->parameters()));
+    if (prepare_.model) prepare = prepare_.build();
     try {
       return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
     } catch (const SimulatorRestarted& e) {

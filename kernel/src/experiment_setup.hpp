@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "behaviour_loader.hpp"
 #include "experiment.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
@@ -41,9 +42,10 @@ class ExperimentSetup {
                      const CycleObserver& observer = {}) const;
 
  private:
-  SelectedPlugin simulator_, skill_, prepare_skill_;
+  SelectedPlugin simulator_, skill_;
   std::filesystem::path behaviour_file_;
-  std::unique_ptr<SkillModel> behaviour_, prepare_;
+  std::unique_ptr<SkillModel> behaviour_;
+  LoadedBehaviour prepare_;  // none: no model
   ExperimentProtocol protocol_;
   int num_exp_ = 1;
 };

@@ -38,6 +38,8 @@ SettingsSchema PlanJob::schema() {
       {"obstacleRadius", Value(1.0), "how far an obstacle penalizes states, m (eq. 4.7's r)", 0.01, 100},
       {"obstacleWeight", Value(1.0), "the penalty's weight against the normalized time", 0, 1e6},
       {"heuristic", Value("time"), "\"time\" (never overestimates: A* plans are the cheapest) or \"thesis\" (eq. 4.5-4.6)"},
+      {"seed", Value(1), "the seed of an execution's noise (--execute)", 0},
+      {"execution", Value::group(), "how `plan --execute` runs the plan: { simulator; prepare; replan; maxTime; }"},
       {"resolution", Value::group(), "{ position = m; orientation = deg; } telling states apart (default: half the tolerances)"},
   };
 }
@@ -46,6 +48,8 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
   const Settings given = readConfigFile(config_file);
   const Settings config = applySchema(given, schema(), "a plan config");
   name_ = config.text("name");
+  seed_ = static_cast<std::uint64_t>(config.integer("seed"));
+  execution_ = config.at("execution");
   for (const Value& file : config.at("plugins").items()) registry.addFile(file);
   domain_ = PlanningDomain::read(resolveConfigPath(config.at("domain")));
 
@@ -124,8 +128,8 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
   method_ = makeSearchMethod(*search_.plugin, SearchMethodContext{search_.settings});
 }
 
-PlanOutcome PlanJob::plan() const {
-  PlanningProblem problem(domain_, spec_);
+PlanOutcome PlanJob::plan(const PlanningSpec& spec) const {
+  PlanningProblem problem(domain_, spec);
   const auto started = std::chrono::steady_clock::now();
   const SearchResult result = method_->solve(problem, limits_);
   PlanOutcome out;
@@ -138,9 +142,9 @@ PlanOutcome PlanJob::plan() const {
     out.actions.push_back(domain_.actions.at(a).name);
     out.predicted_duration_s += domain_.actions.at(a).time_s;
   }
-  out.final_pose = out.poses.empty() ? spec_.start : out.poses.back();
-  out.position_error_m = std::hypot(out.final_pose.x_m - spec_.goal.x_m, out.final_pose.y_m - spec_.goal.y_m);
-  out.orientation_error_deg = headingDifference(out.final_pose.theta_deg, spec_.goal.theta_deg);
+  out.final_pose = out.poses.empty() ? spec.start : out.poses.back();
+  out.position_error_m = std::hypot(out.final_pose.x_m - spec.goal.x_m, out.final_pose.y_m - spec.goal.y_m);
+  out.orientation_error_deg = headingDifference(out.final_pose.theta_deg, spec.goal.theta_deg);
   return out;
 }
 

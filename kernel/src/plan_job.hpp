@@ -7,6 +7,7 @@
 //   obstacles = ( [1.0, -0.8], [-1.0, 0.2] );
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -39,7 +40,12 @@ class PlanJob {
   // Throws InputError for anything wrong in the config, its domain or its search plugin.
   PlanJob(const std::filesystem::path& config_file, PluginRegistry& registry);
 
-  PlanOutcome plan() const;
+  PlanOutcome plan() const { return plan(spec_); }
+  // The same problem from another start (replanning as the plan is executed).
+  PlanOutcome plan(const PlanningSpec& spec) const;
+  // The `execution` group (PlanExecutor reads it) and the run's seed.
+  const Value& execution() const { return execution_; }
+  std::uint64_t seed() const { return seed_; }
   const std::string& name() const { return name_; }
   const PlanningSpec& spec() const { return spec_; }
   const PlanningDomain& domain() const { return domain_; }
@@ -52,6 +58,8 @@ class PlanJob {
   SearchLimits limits_;
   SelectedPlugin search_;
   std::unique_ptr<SearchMethod> method_;
+  Value execution_;
+  std::uint64_t seed_ = 1;
 };
 
 nlohmann::ordered_json toJson(const PlanOutcome& outcome);

@@ -48,11 +48,15 @@ Replay planReplay(const PlanJob& job, const PlanOutcome& plan) {
            from.theta_deg + s * shortestTurn(from.theta_deg, to.theta_deg)});
     }
   }
+  addPlanOverlay(r, spec, plan);
+  return r;
+}
+
+void addPlanOverlay(Replay& r, const PlanningSpec& spec, const PlanOutcome& plan) {
   r.has_plan = true;
   for (const PlanPoint& o : spec.obstacles) r.plan.obstacles.push_back({o.x_m, o.y_m, kObstacleBodyRadius_m, spec.obstacle_radius_m});
   for (const PlanPose& p : plan.poses) r.plan.path.push_back({p.x_m, p.y_m, p.theta_deg});
   r.plan.goal = {spec.goal.x_m, spec.goal.y_m, spec.goal.theta_deg};
-  return r;
 }
 
 }  // namespace skillforge::kernel

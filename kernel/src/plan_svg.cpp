@@ -29,7 +29,8 @@ void arrow(std::ostringstream& out, const View& v, double h, const PlanPose& p, 
 
 }  // namespace
 
-std::string renderPlanSvg(const PlanningSpec& spec, const PlanOutcome& o, const std::string& title) {
+std::string renderPlanSvg(const PlanningSpec& spec, const PlanOutcome& o, const std::string& title,
+                          const std::vector<PlanPose>* executed, const std::string& summary) {
   double lo_x = std::min(spec.start.x_m, spec.goal.x_m), hi_x = std::max(spec.start.x_m, spec.goal.x_m);
   double lo_y = std::min(spec.start.y_m, spec.goal.y_m), hi_y = std::max(spec.start.y_m, spec.goal.y_m);
   auto include = [&](double x, double y, double margin) {
@@ -37,6 +38,8 @@ std::string renderPlanSvg(const PlanningSpec& spec, const PlanOutcome& o, const 
     lo_y = std::min(lo_y, y - margin), hi_y = std::max(hi_y, y + margin);
   };
   for (const auto& p : o.poses) include(p.x_m, p.y_m, 0.3);
+  if (executed)
+    for (const auto& p : *executed) include(p.x_m, p.y_m, 0.3);
   for (const auto& ob : spec.obstacles) include(ob.x_m, ob.y_m, spec.obstacle_radius_m);
   include(spec.ball.x_m, spec.ball.y_m, 0.3);
   include(spec.start.x_m, spec.start.y_m, 0.5);
@@ -72,13 +75,24 @@ std::string renderPlanSvg(const PlanningSpec& spec, const PlanOutcome& o, const 
   for (const auto& p : o.poses) out << v.px(p.x_m) << ',' << v.py(p.y_m, height) << ' ';
   out << "'/>\n";
   for (const auto& p : o.poses) arrow(out, v, height, p, 0.12, "#ffd92f", 1.5);
+  if (executed && !executed->empty()) {
+    out << "<polyline fill='none' stroke='#17becf' stroke-width='2.5' points='";
+    for (const auto& p : *executed) out << v.px(p.x_m) << ',' << v.py(p.y_m, height) << ' ';
+    out << "'/>\n";
+    arrow(out, v, height, executed->back(), 0.25, "#17becf", 2.5);
+  }
   arrow(out, v, height, spec.start, 0.4, "#1f77b4", 3);
   arrow(out, v, height, spec.goal, 0.4, "#111111", 3);
   out << "<text x='10' y='20' fill='white' font-size='15'>" << title << ": " << o.actions.size() << " actions, "
       << o.predicted_duration_s << " s predicted, " << (o.reached_goal ? "goal reached" : "nearest to the goal")
       << ", " << o.expanded << " expanded</text>\n";
-  out << "<text x='10' y='40' fill='white'>blue: start, black: goal, yellow: predicted path and headings, "
-         "red: obstacles and their radius</text>\n";
+  double line = 40;
+  if (!summary.empty()) {
+    out << "<text x='10' y='40' fill='white'>" << summary << "</text>\n";
+    line = 60;
+  }
+  out << "<text x='10' y='" << line << "' fill='white'>blue: start, black: goal, yellow: predicted path and headings, "
+      << (executed ? "cyan: executed path, " : "") << "red: obstacles and their radius</text>\n";
   out << "</svg>\n";
   return out.str();
 }

@@ -87,6 +87,16 @@ PlanningDomain PlanningDomain::read(const std::filesystem::path& file) {
       }
       domain.actions[i].previous.push_back(k);
     }
+  if (const Value* behaviours = config.find("Behaviours")) {
+    if (!behaviours->is(Value::Type::Group))
+      throw InputError(at(*behaviours) + ": Behaviours must be a group { ActionName = \"file.xml\"; ... }");
+    for (const auto& [name, value] : behaviours->members()) {
+      const std::size_t k = domain.index(name);
+      if (k == SIZE_MAX) throw InputError(at(value) + ": Behaviours names '" + name + "', which is no action of the domain");
+      if (!value.is(Value::Type::String)) throw InputError(at(value) + ": Behaviours." + name + " must be a file name in quotes");
+      domain.actions[k].behaviour = resolveConfigPath(value);
+    }
+  }
   return domain;
 }
 

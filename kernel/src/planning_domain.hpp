@@ -8,6 +8,9 @@
 //     ("FrontF", ["Front", "FrontF"], ["AlignedWBall"], 1.79, 0.28, 0.0, 0.0)
 //   );
 // Time in s, DeltaX/DeltaY/DeltaBall in m (x forward, y left of the agent), DeltaT in degrees.
+// For executing plans (`skillforge plan --execute`, `skillforge calibrate`), each action may name
+// the behaviour file that performs it, relative to the domain file:
+//   Behaviours = { Front = "../behaviors/walk/Front.xml"; FrontF = "../behaviors/walk/FrontF.xml"; };
 #pragma once
 
 #include <filesystem>
@@ -30,6 +33,7 @@ struct PlanAction {
   double time_s = 0;
   double dx_m = 0, dy_m = 0, dtheta_deg = 0;
   double ball_dx_m = 0, ball_dy_m = 0;
+  std::filesystem::path behaviour;  // the behaviour file that performs it (empty: none given)
 };
 
 struct PlanningDomain {
@@ -37,7 +41,8 @@ struct PlanningDomain {
   std::vector<PlanAction> actions;
 
   // Throws InputError with file:line: a malformed entry, an unknown previous action or
-  // precondition (listing the known ones), a non-finite or non-positive time.
+  // precondition (listing the known ones), a non-finite or non-positive time, a behaviour for
+  // an action the domain does not have.
   static PlanningDomain read(const std::filesystem::path& file);
   std::size_t index(const std::string& name) const;  // SIZE_MAX if none
 };
