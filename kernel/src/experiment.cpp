@@ -137,6 +137,13 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     data.ball_final_position_m = initial.ball_position_m;
     data.agent_final_orientation_deg = initial.torso_heading_deg;
 
+    // The fall and the heading, every cycle: a turn of more than half a circle is only seen so.
+    double heading = initial.torso_heading_deg;
+    const auto track = [&](const GroundTruth& now) {
+      data.fell = data.fell || now.fallen;
+      data.agent_turn_deg += std::remainder(now.torso_heading_deg - heading, 360.0);
+      heading = now.torso_heading_deg;
+    };
     behaviour_start = sim.perception().time_s;
     const auto fallen_and_done = [&] { return data.fell && protocol.end_on_fall; };
     for (int run = 0; run < protocol.repeat && data.failure.empty() && !fallen_and_done(); ++run) {
@@ -148,7 +155,7 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
           break;
         }
         sim.step(controller.command(behaviour.execute(sim.perception()), sim.perception(), h));
-        data.fell = data.fell || sim.groundTruth().fallen;
+        track(sim.groundTruth());
         if (fallen_and_done()) break;
       }
     }
@@ -158,7 +165,7 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     for (double t = h / 2; data.failure.empty() && !fallen_and_done() && t < protocol.wait_after_s; t += h) {
       sim.step(controller.hold(sim.perception(), h));
       const GroundTruth now = sim.groundTruth();
-      data.fell = data.fell || now.fallen;
+      track(now);
       if (protocol.end_when_still && norm(now.ball_velocity_m_s) < kStillBallSpeed_m_s &&
           gyroStill(sim.perception(), protocol.gyro_threshold_deg_s))
         break;

@@ -17,6 +17,7 @@ nlohmann::ordered_json toJson(const ExperimentData& d) {
       {"agent_displacement_m", xyz(d.agent_displacement_m)},
       {"agent_initial_orientation_deg", d.agent_initial_orientation_deg},
       {"agent_final_orientation_deg", d.agent_final_orientation_deg},
+      {"agent_turn_deg", d.agent_turn_deg},
       {"ball_initial_position_m", xyz(d.ball_initial_position_m)},
       {"ball_final_position_m", xyz(d.ball_final_position_m)},
       {"ball_displacement_m", xyz(d.ball_displacement_m)},

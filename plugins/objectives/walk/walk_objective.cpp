@@ -13,8 +13,6 @@ using namespace skillforge;
 constexpr double kPi = 3.14159265358979323846;
 const char* const kWants = "forward, backward, left, right, turnLeft, turnRight";
 
-double wrapDegrees(double deg) { return std::remainder(deg, 360.0); }
-
 class WalkObjective final : public Objective {
  public:
   static SettingsSchema schema() {
@@ -40,7 +38,7 @@ class WalkObjective final : public Objective {
     const Vec3& d = e.agent_displacement_m;
     const double forward = (d.x * std::cos(h) + d.y * std::sin(h)) / t;       // m/s
     const double left = (-d.x * std::sin(h) + d.y * std::cos(h)) / t;         // m/s
-    const double turn = wrapDegrees(e.agent_final_orientation_deg - e.agent_initial_orientation_deg) / t;  // deg/s
+    const double turn = e.agent_turn_deg / t;  // deg/s
     if (want_ == "forward") return forward - std::abs(left) - turn_weight_ * std::abs(turn);
     if (want_ == "backward") return -forward - std::abs(left) - turn_weight_ * std::abs(turn);
     if (want_ == "left") return left - std::abs(forward) - turn_weight_ * std::abs(turn);
