@@ -34,6 +34,7 @@ add_executable(skillforge_tests
   kernel/config_file_test.cpp
   kernel/nearest_name_test.cpp
   kernel/svg_chart_test.cpp
+  kernel/sequence_skill_test.cpp
   cli/bad_config_test.cpp
   cli/bad_plugin_test.cpp
   cli/optimize_command_test.cpp
@@ -42,9 +43,13 @@ add_executable(skillforge_tests
   cli/optimize_behaviour_test.cpp
   cli/replay_test.cpp
   cli/objective_plugin_test.cpp
+  cli/walking_test.cpp
   skills/bad_behaviour_test.cpp
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
+  skills/gait_kinematics_test.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/skills/gait/gait_pattern.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/skills/gait/leg_kinematics.cpp
   behaviours/shipped_behaviours_test.cpp
   optimizers/optimizer_test.cpp
   planning/planning_test.cpp
@@ -57,16 +62,17 @@ add_executable(skillforge_tests
   simspark/simspark_backend_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
+                           ${PROJECT_SOURCE_DIR}/plugins/skills/gait
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
 target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_FAKE_SIMSPARK_SERVER="$<TARGET_FILE:fake_simspark_server>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
-                 skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_simulator_simbody
+                 skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_skill_gait skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads
-                 skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point
+                 skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point skillforge_objective_walk
                  skillforge_simulator_simspark fake_simspark_server
                  ${fixture_targets})
 if(TARGET skillforge_executor_mpi)

@@ -12,13 +12,14 @@ std::string modelOf(const std::string& file) {
   const std::string text = readFile(file);
   if (text.find("type=\"SlotBehavior\"") != std::string::npos) return "slot";
   if (text.find("type=\"StepBehavior\"") != std::string::npos) return "step";
+  if (text.find("type=\"GaitBehavior\"") != std::string::npos) return "gait";
   return "cpg";
 }
 }  // namespace
 
 TEST_F(ShippedBehaviours, LoadRunAndRoundTrip) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(kSourceDir) + "/behaviors")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(kSourceDir) + "/behaviors")) {
     if (entry.path().extension() != ".xml") continue;
     ++count;
     SCOPED_TRACE(entry.path().string());
@@ -33,7 +34,7 @@ TEST_F(ShippedBehaviours, LoadRunAndRoundTrip) {
     auto reloaded = loadFile(modelOf(entry.path().string()), (dir / "saved.xml").string());
     EXPECT_EQ(initialPoint(reloaded->parameters()), initial);
   }
-  EXPECT_GE(count, 3);
+  EXPECT_GE(count, 12);  // stand, the kicks, the eight walks of domain II
 }
 
 TEST_F(ShippedBehaviours, KicksHaveTheThesisShapeWithFixedResetSlots) {

@@ -1,0 +1,168 @@
+// Issue #7: the walking behaviours on Simbody, the calibration of a domain and a plan executed
+// end to end, through the real `skillforge` executable on the shipped files.
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_expect.hpp"
+#include "run_command.hpp"
+
+namespace skillforge::test {
+namespace {
+
+std::string shipped(const std::string& name) { return "'" + std::string(kSourceDir) + "/" + name + "'"; }
+
+struct Walked {
+  double forward_m_s, left_m_s, turn_deg_s;
+  bool fell;
+};
+
+// 20 chained runs of a walking behaviour, noise on, seeds 1..3.
+std::vector<Walked> walk(const std::string& action) {
+  std::vector<Walked> out;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const auto r = runSkillforge("run " + shipped("configs/walk/" + action + ".cfg") + " --json --seed " + std::to_string(seed));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (r.exit_code != 0) return out;
+    const auto d = nlohmann::json::parse(r.out).at(0);
+    const double t = d["behaviour_duration_s"].get<double>();
+    out.push_back({d["agent_displacement_m"]["x"].get<double>() / t, d["agent_displacement_m"]["y"].get<double>() / t,
+                   d["agent_turn_deg"].get<double>() / t, d["fell"].get<bool>()});
+  }
+  return out;
+}
+
+TEST(Walking, FrontFWalksForwardFastWithoutFalling) {
+  for (const Walked& w : walk("FrontF")) {
+    EXPECT_FALSE(w.fell);
+    EXPECT_GT(w.forward_m_s, 0.25);  // the thesis's FrontF: 0.16 m/s
+    EXPECT_GT(w.forward_m_s, 2.5 * std::abs(w.left_m_s));  // it drifts (open loop), but walks forward
+  }
+}
+
+TEST(Walking, BackWalksBackward) {
+  for (const Walked& w : walk("Back")) {
+    EXPECT_FALSE(w.fell);
+    EXPECT_LT(w.forward_m_s, -0.08);
+  }
+}
+
+TEST(Walking, RotLeftTurnsCounterClockwise) {
+  for (const Walked& w : walk("RotLeft")) {
+    EXPECT_FALSE(w.fell);
+    EXPECT_GT(w.turn_deg_s, 45);  // about 60
+  }
+}
+
+TEST(Walking, SideWalkLeftGoesLeft) {
+  for (const Walked& w : walk("SideWalkLeft")) {
+    EXPECT_FALSE(w.fell);
+    EXPECT_GT(w.left_m_s, 0.15);  // about 0.23
+  }
+}
+
+std::string walkOptimization(const std::string& objective) {
+  const std::string src = kSourceDir;
+  return "name = \"w\";\nseed = 2;\nbehaviour = { file = \"" + src + "/behaviors/walk/Front.xml\"; };\n"
+         "experiment = { repeat = 4; beamBall = [12.0, 9.0]; prepare = \"" + src + "/behaviors/stand.xml\"; waitAfter = 0.5; };\n" +
+         objective + "\nalgorithm = \"random\";\nbudget = { evaluations = 2; };\n";
+}
+
+TEST(WalkObjective, ScoresForwardProgressPerSecondLessDrift) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"forward\"; };"));
+  const auto r = runSkillforge("optimize " + config + " --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
+  const auto& d = summary["best"]["data"];
+  const double t = d["behaviour_duration_s"].get<double>();
+  ASSERT_EQ(d["fell"].get<double>(), 0.0);
+  // Beamed facing +x without noise: forward is x, left is y.
+  EXPECT_NEAR(summary["best"]["fitness"].get<double>(),
+              (d["agent_displacement_x_m"].get<double>() - std::abs(d["agent_displacement_y_m"].get<double>()) -
+               0.005 * std::abs(d["agent_turn_deg"].get<double>())) / t, 1e-6);
+  EXPECT_GT(d["agent_displacement_x_m"].get<double>(), 0.1);
+}
+
+TEST(WalkObjective, AnUnknownWantListsTheKnownOnes) {
+  const auto dir = testDir();
+  expectOneLineError(runSkillforge("check " + writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"up\"; };"))),
+                     2, {"w.cfg:5", "want = \"up\" is none of forward, backward, left, right, turnLeft, turnRight"});
+}
+
+TEST(Calibrate, MeasuresEveryActionAndWritesADomainThePlannerReads) {
+  const auto dir = testDir();
+  const auto out = dir / "calibrated.cfg";
+  const auto r = runSkillforge("calibrate " + shipped("domains/domain_I.cfg") + " --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = readFile(out);
+  // FrontF: previous actions and precondition kept, 0.46 s and about 0.15 m per cycle measured.
+  EXPECT_NE(text.find("(\"FrontF\", [\"Front\", \"FrontF\"], [\"AlignedWBall\"], 0.460, 0.15"), std::string::npos) << text;
+  EXPECT_NE(text.find("0 falls"), std::string::npos);
+  // The calibrated domain plans (its behaviour paths are relative to where it was written).
+  std::ofstream(dir / "plan.cfg") << "domain = \"calibrated.cfg\";\nstart = { x = 0.0; y = 0.0; };\n"
+                                     "goal = { x = 1.0; y = 0.0; };\n";
+  const auto plan = runSkillforge("plan '" + (dir / "plan.cfg").string() + "' --out '" + dir.string() + "'");
+  EXPECT_EQ(plan.exit_code, 0) << plan.err;
+}
+
+TEST(PlanExecution, Experiment1ReachesTheGoalOnSimbody) {
+  const auto dir = testDir();
+  const auto r = runSkillforge("plan " + shipped("configs/plan_exp1_simbody.cfg") + " --execute --json --out '" +
+                               dir.string() + "' --record '" + (dir / "exp1.replay.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto e = nlohmann::json::parse(r.out).at("execution");
+  EXPECT_TRUE(e["reached_goal"].get<bool>());
+  EXPECT_FALSE(e["fell"].get<bool>());
+  EXPECT_GT(e["replans"].get<int>(), 0);
+  EXPECT_NE(readFile(dir / "trajectory.svg").find("cyan: executed path"), std::string::npos);
+  EXPECT_NE(readFile(dir / "exp1.replay.json").find("\"plan\""), std::string::npos);
+}
+
+// The issue's bar for the thesis's experiments (table 4.3), each executed on Simbody with the
+// calibrated domains: at the goal within 0.25 m and 15 degrees, no fall, the agent's centre at
+// least 0.3 m from every obstacle's, faster than the thesis's executed durations.
+class ThesisExperiment : public ::testing::TestWithParam<std::pair<int, double>> {};
+
+TEST_P(ThesisExperiment, ExecutedOnSimbodyMeetsTheIssuesBar) {
+  const auto [experiment, thesis_s] = GetParam();
+  const auto dir = testDir();
+  const auto r = runSkillforge("plan " + shipped("configs/plan_exp" + std::to_string(experiment) + "_simbody.cfg") +
+                               " --execute --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto e = nlohmann::json::parse(r.out).at("execution");
+  EXPECT_TRUE(e["reached_goal"].get<bool>());
+  EXPECT_FALSE(e["fell"].get<bool>());
+  EXPECT_LE(e["position_error_m"].get<double>(), 0.25);
+  EXPECT_LE(e["orientation_error_deg"].get<double>(), 15);
+  if (!e["min_obstacle_distance_m"].is_null()) EXPECT_GE(e["min_obstacle_distance_m"].get<double>(), 0.3);
+  EXPECT_LT(e["executed_duration_s"].get<double>(), thesis_s);
+}
+
+// Experiment 5's executed duration is not in the thesis's text: the slowest of the others bounds it.
+INSTANTIATE_TEST_SUITE_P(Table4_3, ThesisExperiment,
+                         ::testing::Values(std::pair{1, 16.2}, std::pair{2, 57.2}, std::pair{3, 57.3},
+                                           std::pair{4, 52.1}, std::pair{5, 57.3}));
+
+TEST(PlanExecution, ADomainWithoutBehavioursIsOneClearLine) {
+  const auto dir = testDir();
+  std::ofstream(dir / "domain.cfg") << "ActionsDescription = ( (\"Front\", [], [], 1.0, 0.1, 0.0, 0.0) );\n";
+  std::ofstream(dir / "plan.cfg") << "domain = \"domain.cfg\";\nstart = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n";
+  const auto r = runSkillforge("plan '" + (dir / "plan.cfg").string() + "' --execute --out '" + dir.string() + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("domain.cfg: action 'Front' has no behaviour to execute"), std::string::npos) << r.err;
+}
+
+TEST(PlanExecution, BehavioursForAnUnknownActionNameTheLine) {
+  const auto dir = testDir();
+  std::ofstream(dir / "domain.cfg") << "ActionsDescription = ( (\"Front\", [], [], 1.0, 0.1, 0.0, 0.0) );\n"
+                                       "Behaviours = { Fornt = \"walk.xml\"; };\n";
+  std::ofstream(dir / "plan.cfg") << "domain = \"domain.cfg\";\nstart = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n";
+  const auto r = runSkillforge("plan '" + (dir / "plan.cfg").string() + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("domain.cfg:2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'Fornt', which is no action"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace skillforge::test
