@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "config_file.hpp"
 #include "optimize_job.hpp"
+#include "plan_execution.hpp"
 #include "plan_job.hpp"
 #include "run_job.hpp"
 
@@ -28,6 +29,11 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
     } else if (given.find("domain")) {
       kernel::PlanJob job(*config, registry);
       kind = "a plan config";
+      // With an execution group, its simulator and every action's behaviour are checked too.
+      if (given.find("execution")) {
+        const kernel::PlanExecutor executor(job, registry);
+        kind = "a plan config, executable";
+      }
     } else {
       kernel::RunJob job(*config, registry, std::nullopt);
       kind = "a run config";

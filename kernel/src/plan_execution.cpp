@@ -116,7 +116,7 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
         break;
       }
       if (sequence.betweenBehaviours()) {
-        if (running.size()) previous = job_.domain().index(running);
+        if (!running.empty()) previous = job_.domain().index(running);
         if (atGoal(here)) {
           out.reached_goal = true;
           break;

@@ -153,6 +153,21 @@ TEST(PlanExecution, ADomainWithoutBehavioursIsOneClearLine) {
   EXPECT_NE(r.err.find("domain.cfg: action 'Front' has no behaviour to execute"), std::string::npos) << r.err;
 }
 
+TEST(PlanExecution, CheckReadsTheExecutionGroup) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  std::ofstream(dir / "plan.cfg") << "domain = \"" << src << "/domains/domain_I_simbody.cfg\";\n"
+                                     "start = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n"
+                                     "execution = { replan = \"sometimes\"; };\n";
+  expectOneLineError(runSkillforge("check '" + (dir / "plan.cfg").string() + "'"), 2,
+                     {"plan.cfg:4", "'replan' must be \"behaviour\" or \"cycle\""});
+  std::ofstream(dir / "plan2.cfg") << "domain = \"" << src << "/domains/domain_I_simbody.cfg\";\n"
+                                      "start = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n"
+                                      "execution = { maxTme = 10.0; };\n";
+  expectOneLineError(runSkillforge("check '" + (dir / "plan2.cfg").string() + "'"), 2,
+                     {"plan2.cfg:4", "unknown setting 'execution.maxTme'", "maxTime"});
+}
+
 TEST(PlanExecution, BehavioursForAnUnknownActionNameTheLine) {
   const auto dir = testDir();
   std::ofstream(dir / "domain.cfg") << "ActionsDescription = ( (\"Front\", [], [], 1.0, 0.1, 0.0, 0.0) );\n"
