@@ -26,6 +26,7 @@ class SimbodySimulator final : public Simulator {
         {"solverIterations", Value(30), "fast mode: Gauss-Seidel sweeps per step", 1, 1000},
         {"compliantStep", Value(0.0005), "compliant mode: integrator step, s (must divide 0.02)", 1e-5, 0.002},
         {"motorTorqueLimit", Value(kMotorTorqueLimit_Nm), "hinge motor torque limit, N m (SimSpark: 10)", 0.1, 1000},
+        {"motorGain", Value(0.0), "fast mode: a compliant motor's torque per rad/s of speed error, N m s (0: exact)", 0, 1e6},
         {"groundFriction", Value(1.0), "friction coefficient of the robot on the floor", 0, 10},
         {"ballRestitution", Value(0.8), "the ball's bounce above 0.8 m/s (SimSpark: 0.8)", 0, 1},
         {"beamClearance", Value(0.001), "height of the robot's lowest point above the floor after a beam, m", 0, 0.5},
@@ -47,6 +48,7 @@ class SimbodySimulator final : public Simulator {
     VelocityStepperParams params;
     params.iterations = static_cast<int>(s.integer("solverIterations"));
     params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
+    params.motor_gain = s.real("motorGain");
     params.ground_friction = s.real("groundFriction");
     params.ball_restitution = s.real("ballRestitution");
     const Value& mode = s.at("mode");

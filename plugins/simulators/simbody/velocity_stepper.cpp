@@ -178,9 +178,12 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
   for (int pass = 0; pass < kSaturationPasses; ++pass) {
     free_.clear();
     prescribed_.clear();
+    // An exact motor prescribes its joint's speed; a compliant one (motor_gain > 0) leaves it
+    // free, pulled toward the target by an implicit damper of that gain.
+    const bool compliant = params_.motor_gain > 0;
     for (int k = 0; k < n_; ++k) {
       const int joint = joint_of_coordinate_[std::size_t(k)];
-      (joint >= 0 && !saturated[std::size_t(joint)] ? prescribed_ : free_).push_back(k);
+      (joint >= 0 && !saturated[std::size_t(joint)] && !compliant ? prescribed_ : free_).push_back(k);
     }
     const int nr = static_cast<int>(free_.size()), ne = static_cast<int>(prescribed_.size());
     M_rr_.resize(nr, nr);
@@ -195,6 +198,11 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
       for (int i = 0; i < m; ++i) J_r_(i, a) = J_(i, ka);
       const int joint = joint_of_coordinate_[std::size_t(ka)];
       rhs_r[a] = joint >= 0 ? fixed_impulse[std::size_t(joint)] : 0.0;
+      if (compliant && joint >= 0 && !saturated[std::size_t(joint)]) {
+        const double damping = h * params_.motor_gain;
+        M_rr_(a, a) += damping;
+        rhs_r[a] += damping * (motor_target[std::size_t(joint)] - v_star[ka]);
+      }
     }
     for (int b = 0; b < ne; ++b) {
       const int kb = prescribed_[std::size_t(b)];
@@ -221,6 +229,17 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
         M_rE_.transpose() * delta_r + M_EE(delta_E) - J_E_.transpose() * lambda_.head(m);
 
     bool newly_saturated = false;
+    if (compliant && pass + 1 < kSaturationPasses)
+      for (int a = 0; a < nr; ++a) {
+        const int joint = joint_of_coordinate_[std::size_t(free_[std::size_t(a)])];
+        if (joint < 0 || saturated[std::size_t(joint)]) continue;
+        const double impulse = h * params_.motor_gain * (motor_target[std::size_t(joint)] - v_r[a]);
+        if (std::abs(impulse) <= motor_impulse) continue;
+        saturated[std::size_t(joint)] = true;
+        fixed_impulse[std::size_t(joint)] = std::copysign(motor_impulse, impulse);
+        newly_saturated = true;
+        m = addStopRows(std::size_t(joint), m, h);
+      }
     if (pass + 1 < kSaturationPasses)
       for (int b = 0; b < ne; ++b) {
         if (std::abs(lambda_E[b]) <= motor_impulse) continue;

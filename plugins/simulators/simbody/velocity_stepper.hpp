@@ -32,6 +32,7 @@ namespace skillforge::simbody {
 struct VelocityStepperParams {
   int iterations = 30;                // Gauss-Seidel sweeps per step
   double motor_torque_limit_Nm = kMotorTorqueLimit_Nm;
+  double motor_gain = 0;              // N m per rad/s of speed error; 0: the exact motor
   double ground_friction = 1.0;       // robot on the floor
   double ball_ground_friction = 1.0;
   double ball_robot_friction = 0.5;
