@@ -65,21 +65,8 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
     if (observer) observer(*sim, sim->perception(), sim->groundTruth(), command);
   };
 
-  sim->reset(seed);
-  sim->beamAgent(spec.start.x_m, spec.start.y_m, spec.start.theta_deg);
-  sim->placeBall({spec.ball.x_m, spec.ball.y_m, kBallRadius_m}, {});
-  controller.reset(sim->perception());
-  if (prepare_.model) {
-    const std::unique_ptr<Skill> prepare = prepare_.build();
-    prepare->start(sim->perception());
-    for (double t = 0; !prepare->finished() && t < max_time_s_; t += h)
-      step(controller.command(prepare->execute(sim->perception()), sim->perception(), h));
-  }
-  for (double t = h / 2; t < wait_before_s_; t += h) step(controller.hold(sim->perception(), h));
-
-  const double start_time = sim->perception().time_s;
+  double start_time = 0;
   SequenceSkill sequence("PlanExecution");
-  sequence.start(sim->perception());
   std::optional<std::size_t> previous = spec.start_previous;
   std::string running;  // the behaviour the sequence runs now
   int plans = 0;
@@ -100,6 +87,19 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
   };
 
   try {
+    sim->reset(seed);
+    sim->beamAgent(spec.start.x_m, spec.start.y_m, spec.start.theta_deg);
+    sim->placeBall({spec.ball.x_m, spec.ball.y_m, kBallRadius_m}, {});
+    controller.reset(sim->perception());
+    if (prepare_.model) {
+      const std::unique_ptr<Skill> prepare = prepare_.build();
+      prepare->start(sim->perception());
+      for (double t = 0; !prepare->finished() && t < max_time_s_; t += h)
+        step(controller.command(prepare->execute(sim->perception()), sim->perception(), h));
+    }
+    for (double t = h / 2; t < wait_before_s_; t += h) step(controller.hold(sim->perception(), h));
+    start_time = sim->perception().time_s;
+    sequence.start(sim->perception());
     while (true) {
       const GroundTruth truth = sim->groundTruth();
       const PlanPose here = poseOf(truth);

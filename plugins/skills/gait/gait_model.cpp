@@ -79,7 +79,8 @@ const std::vector<ControlAttribute>& controlAttributes() {
   return list;
 }
 
-constexpr std::size_t kFirstLeftLeg = 10, kFirstRightLeg = 16;  // llj1, rlj1 in kJoints
+// A leg's six joints follow each other in kJoints, from its hip yaw-pitch joint.
+const std::size_t kFirstLeftLeg = *jointIndex("llj1"), kFirstRightLeg = *jointIndex("rlj1");
 
 gait::LegAngles legOf(const JointAngles& a, std::size_t first) {
   gait::LegAngles out{};
@@ -134,6 +135,7 @@ class GaitSkill final : public Skill {
   }
 
  private:
+  // The arms hang as in stand.xml.
   static constexpr std::pair<const char*, double> kArms[4] = {{"laj1", -90}, {"raj1", -90}, {"laj2", 10}, {"raj2", -10}};
 
   void put(JointTargets& out, std::size_t first, const gait::LegAngles& leg) const {
