@@ -1,6 +1,8 @@
 // The Sequence Behaviour (§4.3.3): behaviours one after another, stop() at a stable point.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "sequence_skill.hpp"
 
 namespace skillforge::kernel {
@@ -28,52 +30,44 @@ class Counting final : public Skill {
   bool started_ = false;
 };
 
+// Behaviours of (id, cycles, stable every) each.
+std::vector<std::unique_ptr<Skill>> behaviours(std::initializer_list<std::array<int, 3>> specs) {
+  std::vector<std::unique_ptr<Skill>> out;
+  for (const auto& [id, cycles, stable_every] : specs) out.push_back(std::make_unique<Counting>(id, cycles, stable_every));
+  return out;
+}
+
+std::vector<double> runToTheEnd(SequenceSkill& sequence) {
+  std::vector<double> seen;
+  while (!sequence.finished()) seen.push_back(sequence.execute({}).angle_deg[0]);
+  return seen;
+}
 
 TEST(SequenceSkill, RunsItsBehavioursOneAfterAnother) {
   SequenceSkill sequence;
-  std::vector<std::unique_ptr<Skill>> list;
-  list.push_back(std::make_unique<Counting>(1, 2));
-  list.push_back(std::make_unique<Counting>(2, 3));
-  sequence.replace(std::move(list));
+  sequence.replace(behaviours({{1, 2, 1}, {2, 3, 1}}));
   sequence.start({});
-  std::vector<double> seen;
-  while (!sequence.finished()) seen.push_back(sequence.execute({}).angle_deg[0]);
-  EXPECT_EQ(seen, (std::vector<double>{1, 1, 2, 2, 2}));
+  EXPECT_EQ(runToTheEnd(sequence), (std::vector<double>{1, 1, 2, 2, 2}));
 }
 
 TEST(SequenceSkill, StopLetsTheCurrentBehaviourReachItsStablePointAndDropsTheRest) {
   SequenceSkill sequence;
-  std::vector<std::unique_ptr<Skill>> list;
-  list.push_back(std::make_unique<Counting>(1, 10, 4));  // stable every 4 cycles
-  list.push_back(std::make_unique<Counting>(2, 3));
-  sequence.replace(std::move(list));
+  sequence.replace(behaviours({{1, 10, 4}, {2, 3, 1}}));  // the first is stable every 4 cycles
   sequence.start({});
   sequence.execute({});
   sequence.stop();
-  int cycles = 1;
-  while (!sequence.finished()) {
-    EXPECT_EQ(sequence.execute({}).angle_deg[0], 1);
-    ++cycles;
-  }
-  EXPECT_EQ(cycles, 4);
+  EXPECT_EQ(runToTheEnd(sequence), (std::vector<double>{1, 1, 1}));  // to its 4th cycle, then nothing
 }
 
 TEST(SequenceSkill, ReplaceSwapsWhatComesAfterTheCurrentBehaviour) {
   SequenceSkill sequence;
-  std::vector<std::unique_ptr<Skill>> first;
-  first.push_back(std::make_unique<Counting>(1, 2));
-  first.push_back(std::make_unique<Counting>(2, 2));
-  sequence.replace(std::move(first));
+  sequence.replace(behaviours({{1, 2, 1}, {2, 2, 1}}));
   sequence.start({});
   EXPECT_TRUE(sequence.betweenBehaviours());
   sequence.execute({});
   EXPECT_FALSE(sequence.betweenBehaviours());
-  std::vector<std::unique_ptr<Skill>> plan;
-  plan.push_back(std::make_unique<Counting>(3, 1));
-  sequence.replace(std::move(plan));  // a new plan: b2 is dropped
-  std::vector<double> seen;
-  while (!sequence.finished()) seen.push_back(sequence.execute({}).angle_deg[0]);
-  EXPECT_EQ(seen, (std::vector<double>{1, 3}));
+  sequence.replace(behaviours({{3, 1, 1}}));  // a new plan: b2 is dropped
+  EXPECT_EQ(runToTheEnd(sequence), (std::vector<double>{1, 3}));
 }
 
 }  // namespace
