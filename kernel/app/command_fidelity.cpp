@@ -29,8 +29,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
       const Settings config = kernel::readConfigFile(args->config);
       if (const Value* s = config.find("simulator")) group = *s;
     }
-    if (!group.find("name")) group.set("name", Value("simbody"));
-    const kernel::SelectedPlugin selected = kernel::selectPlugin(registry, PluginKind::Simulator, group);
+    const kernel::SelectedPlugin selected = kernel::selectSimulator(registry, group);
     const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1});
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
     if (args->json) {

@@ -20,6 +20,10 @@ struct LoadedBehaviour {
   std::unique_ptr<Skill> build() const { return model->build(initialPoint(model->parameters())); }
 };
 
+// The skill plugin for a `behaviour = { file; model; ... }` group: `model`, or the one the
+// file's type names; the group's other settings (less file and model) are the plugin's.
+SelectedPlugin selectSkillModel(PluginRegistry& registry, const Value& group, const std::filesystem::path& file);
+
 // Throws InputError naming the file (and `where`, the config line that named it).
 LoadedBehaviour loadBehaviour(PluginRegistry& registry, const std::filesystem::path& file, const Value& where);
 

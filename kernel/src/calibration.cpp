@@ -61,9 +61,7 @@ std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, Plu
   Value given = Value::group();
   if (const Value* group = file.find("Calibration")) given = *group;
   const Settings s = applySchema(given, calibrationSchema(), "the Calibration of " + domain.file.string());
-  Value simulator_group = s.at("simulator");
-  if (!simulator_group.find("name")) simulator_group.set("name", Value("simbody"));
-  const SelectedPlugin simulator = selectPlugin(registry, PluginKind::Simulator, simulator_group);
+  const SelectedPlugin simulator = selectSimulator(registry, s.at("simulator"));
   LoadedBehaviour prepare;
   if (const Value& p = s.at("prepare"); !p.asString().empty()) prepare = loadBehaviour(registry, resolveConfigPath(p), p);
   const int repetitions = static_cast<int>(s.integer("repetitions")), warmup = static_cast<int>(s.integer("warmup"));

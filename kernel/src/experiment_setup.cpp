@@ -1,29 +1,10 @@
 #include "experiment_setup.hpp"
 
-#include "behaviour_file.hpp"
 #include "behaviour_loader.hpp"
 #include "config_file.hpp"
 #include "plugin_objects.hpp"
 
 namespace skillforge::kernel {
-namespace fs = std::filesystem;
-namespace {
-
-// The skill plugin for a behaviour file, with the rest of the group as its settings.
-SelectedPlugin selectSkillModel(PluginRegistry& registry, const Value& group, const fs::path& file) {
-  Value selection = Value::group();
-  selection.where = group.where;
-  selection.path = group.path;
-  const Value* model = group.find("model");
-  Value name = model ? *model : Value(skillPluginForBehaviour(file));
-  if (!model) name.where = group.at("file").where, name.path = group.path + ".model";
-  selection.set("name", name);
-  for (const auto& [key, value] : group.members())
-    if (key != "file" && key != "model") selection.members().emplace_back(key, value);
-  return selectPlugin(registry, PluginKind::SkillModel, selection);
-}
-
-}  // namespace
 
 SettingsSchema ExperimentSetup::schema() {
   return {
@@ -36,9 +17,7 @@ SettingsSchema ExperimentSetup::schema() {
 }
 
 ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry) {
-  Value simulator_group = config.at("simulator");
-  if (!simulator_group.find("name")) simulator_group.set("name", Value("simbody"));
-  simulator_ = selectPlugin(registry, PluginKind::Simulator, simulator_group);
+  simulator_ = selectSimulator(registry, config.at("simulator"));
 
   const Value& behaviour_group = config.at("behaviour");
   const Value* file = behaviour_group.find("file");

@@ -29,9 +29,7 @@ SettingsSchema PlanExecutor::schema() {
 
 PlanExecutor::PlanExecutor(const PlanJob& job, PluginRegistry& registry) : job_(job) {
   const Settings s = applySchema(job.execution(), schema(), "the execution");
-  Value simulator = s.at("simulator");
-  if (!simulator.find("name")) simulator.set("name", Value("simbody"));
-  simulator_ = selectPlugin(registry, PluginKind::Simulator, simulator);
+  simulator_ = selectSimulator(registry, s.at("simulator"));
   const Value& replan = s.at("replan");
   if (replan.asString() != "behaviour" && replan.asString() != "cycle")
     throw InputError(replan.where.describe() + ": 'replan' must be \"behaviour\" or \"cycle\"");

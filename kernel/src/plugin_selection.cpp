@@ -23,4 +23,9 @@ SelectedPlugin selectPlugin(PluginRegistry& registry, PluginKind kind, const Val
   return selected;
 }
 
+SelectedPlugin selectSimulator(PluginRegistry& registry, Value group) {
+  if (!group.find("name")) group.set("name", Value("simbody"));
+  return selectPlugin(registry, PluginKind::Simulator, group);
+}
+
 }  // namespace skillforge::kernel

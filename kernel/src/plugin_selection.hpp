@@ -17,4 +17,7 @@ struct SelectedPlugin {
 // Throws InputError for a missing or unknown name and for settings the plugin does not accept.
 SelectedPlugin selectPlugin(PluginRegistry& registry, PluginKind kind, const Value& group);
 
+// A `simulator = { ... }` group: the embedded Simbody simulator when it names none.
+SelectedPlugin selectSimulator(PluginRegistry& registry, Value group);
+
 }  // namespace skillforge::kernel
