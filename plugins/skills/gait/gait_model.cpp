@@ -5,9 +5,9 @@
 //   <behavior name="Front" type="GaitBehavior" cycles="1">
 //     <gait stepTime="0.25" stepX="2" stepHeight="2" sway="2.5" hipHeight="19" lean="5"/>
 //   </behavior>
-// Every attribute of <gait> is optional (the defaults are GaitParameters') and optimizable as
-// "gait.<attribute>"; lengths are in cm, doubleSupport in % of a step. One run is `cycles` cycles of two steps; stop() ends it after the current
-// cycle, with both feet on the ground.
+// Every attribute of <gait> is optional (the defaults are GaitParameters' and Behaviour's) and
+// optimizable as "gait.<attribute>"; lengths are in cm, doubleSupport in % of a step. One run is
+// `cycles` cycles of two steps; stop() ends it after the current cycle, with both feet down.
 #include <algorithm>
 #include <cmath>
 
@@ -25,34 +25,6 @@ using gait::GaitParameters;
 using gait::Side;
 using skills::BehaviourXml;
 
-// The attributes of <gait>, in units whose steps are alike for an optimizer (a centimetre, a
-// degree, a percent of a step, a hundredth of a second all matter about as much), their bounds
-// (what the NAO's legs can make) and meaning.
-struct GaitAttribute {
-  const char* name;
-  double GaitParameters::*field;
-  double to_si;  // the attribute's unit in the field's SI unit
-  ParameterKind kind;
-  double lower, upper;  // in the attribute's unit
-  const char* what;
-};
-
-const std::vector<GaitAttribute>& attributes() {
-  static const std::vector<GaitAttribute> list = {
-      {"stepTime", &GaitParameters::step_time_s, 1, ParameterKind::Duration, 0.06, 2.0, "s per step"},
-      {"stepX", &GaitParameters::step_x_m, 0.01, ParameterKind::Real, -8, 8, "cm, each foot's forward offset at landing"},
-      {"stepY", &GaitParameters::step_y_m, 0.01, ParameterKind::Real, -15, 15, "cm sideways per cycle"},
-      {"turn", &GaitParameters::turn_deg, 1, ParameterKind::Real, -60, 60, "deg per cycle"},
-      {"stepHeight", &GaitParameters::step_height_m, 0.01, ParameterKind::Real, 0, 6, "cm"},
-      {"sway", &GaitParameters::sway_m, 0.01, ParameterKind::Real, 0, 6, "cm"},
-      {"hipHeight", &GaitParameters::hip_height_m, 0.01, ParameterKind::Real, 14, 21.5, "cm, ankles below the hips"},
-      {"lean", &GaitParameters::lean_deg, 1, ParameterKind::Real, -15, 25, "deg"},
-      {"doubleSupport", &GaitParameters::double_support, 0.01, ParameterKind::Real, 0, 80, "% of a step"},
-      {"footSpread", &GaitParameters::foot_spread_m, 0.01, ParameterKind::Real, -1, 5, "cm"},
-  };
-  return list;
-}
-
 struct Behaviour {
   std::string name;
   GaitParameters gait;
@@ -62,19 +34,39 @@ struct Behaviour {
   double pitch_feedback = 0, roll_feedback = 0;
 };
 
-// The settings of <gait> besides the pattern's: joint gain and balance feedback.
-struct ControlAttribute {
+// The attributes of <gait>: the pattern's, then the joint gain and the balance feedback. They
+// are in units whose steps are alike for an optimizer (a centimetre, a degree, a percent of a
+// step, a hundredth of a second all matter about as much); the bounds are what the legs can make.
+struct GaitAttribute {
   const char* name;
-  double Behaviour::*field;
-  double lower, upper;
+  double* (*field)(Behaviour&);
+  double to_si;  // the attribute's unit in the field's SI unit
+  ParameterKind kind;
+  double lower, upper;  // in the attribute's unit
   const char* what;
+
+  double get(Behaviour& b) const { return *field(b) / to_si; }
+  void set(Behaviour& b, double value) const { *field(b) = value * to_si; }
 };
 
-const std::vector<ControlAttribute>& controlAttributes() {
-  static const std::vector<ControlAttribute> list = {
-      {"gain", &Behaviour::gain, 5, 200, "1/s, the leg joints' kp"},
-      {"pitchFeedback", &Behaviour::pitch_feedback, -30, 30, "deg of ankle pitch per 100 deg/s of pitch rate"},
-      {"rollFeedback", &Behaviour::roll_feedback, -30, 30, "deg of ankle roll per 100 deg/s of roll rate"},
+const std::vector<GaitAttribute>& attributes() {
+  using K = ParameterKind;
+  static const std::vector<GaitAttribute> list = {
+      {"stepTime", [](Behaviour& b) { return &b.gait.step_time_s; }, 1, K::Duration, 0.06, 2.0, "s per step"},
+      {"stepX", [](Behaviour& b) { return &b.gait.step_x_m; }, 0.01, K::Real, -8, 8, "cm, each foot's forward offset at landing"},
+      {"stepY", [](Behaviour& b) { return &b.gait.step_y_m; }, 0.01, K::Real, -15, 15, "cm sideways per cycle"},
+      {"turn", [](Behaviour& b) { return &b.gait.turn_deg; }, 1, K::Real, -60, 60, "deg per cycle"},
+      {"stepHeight", [](Behaviour& b) { return &b.gait.step_height_m; }, 0.01, K::Real, 0, 6, "cm"},
+      {"sway", [](Behaviour& b) { return &b.gait.sway_m; }, 0.01, K::Real, 0, 6, "cm"},
+      {"hipHeight", [](Behaviour& b) { return &b.gait.hip_height_m; }, 0.01, K::Real, 14, 21.5, "cm, ankles below the hips"},
+      {"lean", [](Behaviour& b) { return &b.gait.lean_deg; }, 1, K::Real, -15, 25, "deg"},
+      {"doubleSupport", [](Behaviour& b) { return &b.gait.double_support; }, 0.01, K::Real, 0, 80, "% of a step"},
+      {"footSpread", [](Behaviour& b) { return &b.gait.foot_spread_m; }, 0.01, K::Real, -1, 5, "cm"},
+      {"gain", [](Behaviour& b) { return &b.gain; }, 1, K::Real, 5, 200, "1/s, the leg joints' kp"},
+      {"pitchFeedback", [](Behaviour& b) { return &b.pitch_feedback; }, 1, K::Real, -30, 30,
+       "deg of ankle pitch per 100 deg/s of pitch rate"},
+      {"rollFeedback", [](Behaviour& b) { return &b.roll_feedback; }, 1, K::Real, -30, 30,
+       "deg of ankle roll per 100 deg/s of roll rate"},
   };
   return list;
 }
@@ -168,14 +160,11 @@ class GaitModel final : public SkillModel {
   }
 
   std::string toXml(const ParameterVector& values) const override {
-    const Behaviour b = with(values);
+    Behaviour b = with(values);
     std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<behavior name=\"" + b.name +
                       "\" type=\"GaitBehavior\" cycles=\"" + std::to_string(b.gait.cycles) + "\">\n  <gait";
-    for (const auto& a : attributes())
-      xml += std::string(" ") + a.name + "=\"" + skills::xmlNumber(b.gait.*a.field / a.to_si) + "\"";
-    for (const auto& a : controlAttributes()) xml += std::string(" ") + a.name + "=\"" + skills::xmlNumber(b.*a.field) + "\"";
-    xml += "/>\n";
-    return xml + "</behavior>\n";
+    for (const auto& a : attributes()) xml += std::string(" ") + a.name + "=\"" + skills::xmlNumber(a.get(b)) + "\"";
+    return xml + "/>\n</behavior>\n";
   }
 
  private:
@@ -194,45 +183,33 @@ class GaitModel final : public SkillModel {
     if (g->NextSiblingElement("gait")) throw InputError(xml.where(*g->NextSiblingElement("gait")) + ": a second <gait>");
     for (const auto* attribute = g->FirstAttribute(); attribute; attribute = attribute->Next()) {
       const std::string name = attribute->Name();
-      const bool known =
-          std::any_of(attributes().begin(), attributes().end(), [&](const GaitAttribute& a) { return name == a.name; }) ||
-          std::any_of(controlAttributes().begin(), controlAttributes().end(),
-                      [&](const ControlAttribute& a) { return name == a.name; });
-      if (!known) {
+      if (std::none_of(attributes().begin(), attributes().end(), [&](const GaitAttribute& a) { return name == a.name; })) {
         std::string list;
-        for (const auto& a : attributes()) list += std::string(a.name) + ", ";
-        for (const auto& a : controlAttributes()) list += std::string(a.name) + (&a == &controlAttributes().back() ? "" : ", ");
+        for (const auto& a : attributes()) list += std::string(list.empty() ? "" : ", ") + a.name;
         throw InputError(xml.where(*g) + ": <gait> has no attribute '" + name + "' (it has: " + list + ")");
       }
     }
-    auto check = [&](const char* name, double v, double lower, double upper, const char* what) {
-      if (v < lower || v > upper)
-        throw InputError(xml.where(*g) + ": " + name + " = " + skills::xmlNumber(v) + " is outside [" +
-                         skills::xmlNumber(lower) + ", " + skills::xmlNumber(upper) + "] (" + what + ")");
-      return v;
-    };
-    for (const auto& a : attributes())
-      b.gait.*a.field = a.to_si * check(a.name, xml.number(*g, a.name, b.gait.*a.field / a.to_si), a.lower, a.upper, a.what);
-    for (const auto& a : controlAttributes())
-      b.*a.field = check(a.name, xml.number(*g, a.name, b.*a.field), a.lower, a.upper, a.what);
+    for (const auto& a : attributes()) {
+      const double v = xml.number(*g, a.name, a.get(b));
+      if (v < a.lower || v > a.upper)
+        throw InputError(xml.where(*g) + ": " + a.name + " = " + skills::xmlNumber(v) + " is outside [" +
+                         skills::xmlNumber(a.lower) + ", " + skills::xmlNumber(a.upper) + "] (" + a.what + ")");
+      a.set(b, v);
+    }
     return b;
   }
 
-  static std::vector<skills::TunableField> fields(const Behaviour& b) {
+  static std::vector<skills::TunableField> fields(Behaviour b) {
     std::vector<skills::TunableField> out;
     for (const auto& a : attributes())
-      out.push_back({"gait", a.name, -1, 0, a.name, false, b.gait.*a.field / a.to_si, a.kind, a.lower, a.upper});
-    for (const auto& a : controlAttributes())
-      out.push_back({"gait", a.name, -1, 0, a.name, false, b.*a.field, ParameterKind::Real, a.lower, a.upper});
+      out.push_back({"gait", a.name, -1, 0, a.name, false, a.get(b), a.kind, a.lower, a.upper});
     return out;
   }
 
   Behaviour with(const ParameterVector& values) const {
     const std::vector<double> v = selection_.apply(values);
     Behaviour b = behaviour_;
-    std::size_t i = 0;
-    for (const auto& a : attributes()) b.gait.*a.field = v[i++] * a.to_si;
-    for (const auto& a : controlAttributes()) b.*a.field = v[i++];
+    for (std::size_t i = 0; i < attributes().size(); ++i) attributes()[i].set(b, v[i]);
     return b;
   }
 
