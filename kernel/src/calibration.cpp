@@ -71,6 +71,9 @@ std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, Plu
   JointControllerDefaults gains;
   gains.kp = s.real("controllerGain");
 
+  // One simulator for every experiment: reset() makes each independent of what ran before.
+  const auto sim = makeSimulator(*simulator.plugin, SimulatorContext{simulator.settings, seed});
+  const double h = sim->cycle_s();
   std::vector<ActionCalibration> out;
   for (std::size_t a = 0; a < domain.actions.size(); ++a) {
     const PlanAction& action = domain.actions[a];
@@ -85,8 +88,6 @@ std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, Plu
     Accumulator time, dx, dy, dtheta;
     for (int r = 0; r < repetitions; ++r) {
       const std::uint64_t experiment_seed = splitMix64(seed ^ splitMix64(a * 1000003 + static_cast<std::uint64_t>(r)));
-      const auto sim = makeSimulator(*simulator.plugin, SimulatorContext{simulator.settings, experiment_seed});
-      const double h = sim->cycle_s();
       JointController controller(gains);
       sim->reset(experiment_seed);
       sim->beamAgent(0, 0, 0);
