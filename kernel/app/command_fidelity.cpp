@@ -20,7 +20,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<Args>();
   cmd->add_option("--simulator", args->config, "a config with simulator = { ... } (default: simbody, fast mode)");
   cmd->add_option("--captures", args->captures, "the simspark-captures folder");
-  cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals here");
+  cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());

@@ -86,6 +86,21 @@ void plot(const fs::path& dir, const std::string& file, const std::string& title
   std::ofstream(dir / file) << renderSvg(chart);
 }
 
+// The plotted signals side by side, one row per cycle, for a closer look than the plots give.
+void writeColumns(const fs::path& dir, const std::string& file,
+                  const std::vector<std::pair<std::string, const std::vector<double>*>>& columns) {
+  if (dir.empty() || columns.empty()) return;
+  std::ofstream out(dir / file);
+  out << "cycle";
+  for (const auto& [name, values] : columns) out << ',' << name;
+  out << '\n';
+  for (std::size_t k = 0; k < columns.front().second->size(); ++k) {
+    out << k;
+    for (const auto& [name, values] : columns) out << ',' << (k < values->size() ? (*values)[k] : NAN);
+    out << '\n';
+  }
+}
+
 JointVelocities zero() { return JointVelocities{}; }
 
 }  // namespace
@@ -149,10 +164,13 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
         for (std::size_t j = 0; j < kJointCount; ++j) c[j] = t.rows[k - 1][command[j]];
       sim.step(c);
     }
+    std::vector<std::pair<std::string, const std::vector<double>*>> columns;
     for (std::size_t j = 0; j < kJointCount; ++j) {
       bool moved = false;
       for (const auto& row : t.rows) moved = moved || row[command[j]] != 0;
       if (!moved) continue;
+      columns.push_back({std::string(kJoints[j].name) + "_recorded_deg", &rec_angle[j]});
+      columns.push_back({std::string(kJoints[j].name) + "_simulated_deg", &sim_angle[j]});
       r.joints.push_back(compare(std::string(kJoints[j].name), rec_angle[j], sim_angle[j]));
       plot(plots_dir, "motion_" + std::string(kJoints[j].name) + ".svg",
            std::string(kJoints[j].name) + " (" + std::string(kJoints[j].what) + ") in the scripted motion", "deg",
@@ -164,6 +182,14 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
     r.torso_height = compare("torso_z", rec_z, sim_z);
     plot(plots_dir, "motion_gyro_x.svg", "gyroscope x in the scripted motion", "deg/s", rec_g[0], sim_g[0]);
     plot(plots_dir, "motion_torso_height.svg", "torso height in the scripted motion", "m", rec_z, sim_z);
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis = "gyro_" + std::string(1, char('x' + a));
+      columns.push_back({axis + "_recorded_deg_s", &rec_g[a]});
+      columns.push_back({axis + "_simulated_deg_s", &sim_g[a]});
+    }
+    columns.push_back({"torso_z_recorded_m", &rec_z});
+    columns.push_back({"torso_z_simulated_m", &sim_z});
+    writeColumns(plots_dir, "motion.csv", columns);
   }
 
   // The ball rolled at 3 m/s.

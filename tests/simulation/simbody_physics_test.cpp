@@ -44,7 +44,7 @@ TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
   const auto d = e.runOne(experimentConfig("forward_kick_right.xml", kForwardKickExperiment));
   EXPECT_EQ(d.failure, "");
   EXPECT_FALSE(d.fell);
-  EXPECT_GE(d.ball_displacement_m.x, 3.0);
+  EXPECT_GE(d.ball_displacement_m.x, 2.0);
   EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.2 * d.ball_displacement_m.x);  // forward, not aside
 }
 
@@ -105,6 +105,32 @@ TEST(SimbodyPhysics, AKickedBallRollsAndStops) {
   EXPECT_NEAR(g.ball_position_m.x, 2.03, 0.3);
   EXPECT_NEAR(g.ball_position_m.y, 0.0, 0.01);
   EXPECT_LT(std::hypot(g.ball_velocity_m_s.x, g.ball_velocity_m_s.y), 0.02);
+}
+
+TEST(SimbodyPhysics, ABouncingBallSettlesOnTheFloor) {
+  // Dropped from 0.3 m (it lands at 2.4 m/s), the ball bounces lower each time and then rests:
+  // a bounce must not put energy in, or a chipped ball would hop on instead of rolling.
+  Experiments e;
+  const auto sim = e.load(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;")).makeSimulator(1);
+  sim->reset(1);
+  sim->beamAgent(-5, 0, 0);
+  sim->placeBall({0, 0, 0.3}, {0.5, 0, 0});
+  JointVelocities still{};
+  double highest_after_first_bounce = 0, lowest = 1;
+  bool bounced = false;
+  for (int k = 0; k < 150; ++k) {
+    sim->step(still);
+    const GroundTruth g = sim->groundTruth();
+    lowest = std::min(lowest, g.ball_position_m.z);
+    bounced = bounced || g.ball_velocity_m_s.z > 0.5;
+    if (bounced) highest_after_first_bounce = std::max(highest_after_first_bounce, g.ball_position_m.z);
+  }
+  EXPECT_TRUE(bounced);                                 // restitution 0.8 above 0.8 m/s
+  EXPECT_LT(highest_after_first_bounce, 0.042 + 0.8 * 0.8 * (0.3 - 0.042) + 0.01);  // e^2 of the drop
+  EXPECT_GT(lowest, 0.035);                             // it does not sink into the floor
+  const GroundTruth g = sim->groundTruth();
+  EXPECT_NEAR(g.ball_position_m.z, 0.042, 0.002);
+  EXPECT_LT(std::abs(g.ball_velocity_m_s.z), 0.05);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ std::array<Vec3, 8> boxCorners(const V3& size) {
 }
 
 NaoSystem::NaoSystem() : matter(system), forces(system) {
-  Force::Gravity(forces, matter, -ZAxis, 9.81);
+  Force::Gravity(forces, matter, -ZAxis, kGravity_m_s2);
   const auto& model = naoBodies();
   bodies.reserve(model.size());
   for (const NaoBody& body : model) {

@@ -15,6 +15,8 @@
 
 namespace skillforge::simbody {
 
+inline constexpr double kGravity_m_s2 = 9.81;
+
 class NaoSystem {
  public:
   // Builds the bodies and gravity. A stepper may add forces or contact surfaces, then calls

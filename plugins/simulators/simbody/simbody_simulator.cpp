@@ -26,8 +26,9 @@ class SimbodySimulator final : public Simulator {
         {"solverIterations", Value(30), "fast mode: Gauss-Seidel sweeps per step", 1, 1000},
         {"compliantStep", Value(0.0005), "compliant mode: integrator step, s (must divide 0.02)", 1e-5, 0.002},
         {"motorTorqueLimit", Value(kMotorTorqueLimit_Nm), "hinge motor torque limit, N m (SimSpark: 10)", 0.1, 1000},
-        {"motorGain", Value(0.0), "fast mode: a compliant motor's torque per rad/s of speed error, N m s (0: exact)", 0, 1e6},
-        {"groundFriction", Value(1.0), "friction coefficient of the robot on the floor", 0, 10},
+        {"groundFriction", Value(1.0), "friction coefficient of the robot on the floor", 0, 1e6},
+        {"groundSoftness", Value(0.0), "fast mode: contact softness (ODE's soft CFM) of the robot on the floor, m/s per N (0 = rigid)", 0, 10},
+        {"groundSlip", Value(0.0), "fast mode: force-dependent slip of the robot on the floor, m/s per N (SimSpark: 0.005; 0 = none)", 0, 10},
         {"ballRestitution", Value(0.8), "the ball's bounce above 0.8 m/s (SimSpark: 0.8)", 0, 1},
         {"beamClearance", Value(0.001), "height of the robot's lowest point above the floor after a beam, m", 0, 0.5},
         {"jointNoise", Value(0.0), "sensor noise: joint angle standard deviation, deg (0 = off)", 0, 10},
@@ -48,8 +49,9 @@ class SimbodySimulator final : public Simulator {
     VelocityStepperParams params;
     params.iterations = static_cast<int>(s.integer("solverIterations"));
     params.motor_torque_limit_Nm = s.real("motorTorqueLimit");
-    params.motor_gain = s.real("motorGain");
     params.ground_friction = s.real("groundFriction");
+    params.ground_slip = s.real("groundSlip");
+    params.ground_softness = s.real("groundSoftness");
     params.ball_restitution = s.real("ballRestitution");
     const Value& mode = s.at("mode");
     if (mode.asString() == "compliant") {
@@ -153,7 +155,7 @@ class SimbodySimulator final : public Simulator {
     const SimTK::Rotation& R = nao.bodies[0].getBodyRotation(state);
     const SimTK::Vec3 omega = ~R * nao.bodies[0].getBodyAngularVelocity(state) * (180 / SimTK::Pi);
     perception_.gyro_deg_s = toSimSparkFrame(fromSimTK(omega));
-    const SimTK::Vec3 specific_force = ~R * (stepper_->readings().torso_acceleration_m_s2 + SimTK::Vec3(0, 0, 9.81));
+    const SimTK::Vec3 specific_force = ~R * (stepper_->readings().torso_acceleration_m_s2 + SimTK::Vec3(0, 0, kGravity_m_s2));
     perception_.accel_m_s2 = toSimSparkFrame(fromSimTK(specific_force));
     const CycleReadings& r = stepper_->readings();
     perception_.left_foot = footInSimSparkFrame(r.left_foot);

@@ -16,6 +16,7 @@ constexpr int kMaxContactRows = 3 * 64;  // more contacts than this are left out
 constexpr int kMaxRows = kMaxContactRows + kJoints;  // and a stop row per saturated joint
 constexpr int kLimitSlot = 3 * kMaxContactIds;
 constexpr double kLimitMargin_rad = 0.1;
+constexpr double kActiveSetTolerance_rad_s = 1e-9;
 constexpr int kSaturationPasses = static_cast<int>(kJointCount) + 1;  // each pass pins at least one more
 
 double jointMin_rad(std::size_t j) { return skillforge::kJoints[j].min_deg * Pi / 180; }
@@ -92,14 +93,35 @@ void VelocityStepper::addContactRows(const Contact& contact, double h) {
     target = -contact.gap_m / h;  // may close the gap, not more
   else
     target = params_.penetration_recovery * std::max(0.0, -contact.gap_m - params_.penetration_slop_m) / h;
-  if (with_ball && params_.ball_restitution > 0) {
-    const double approach = J_.row(normal).dot(v_);  // < 0: closing, from the unconstrained velocity
-    if (approach < -params_.restitution_min_speed_m_s && contact.gap_m <= -approach * h)
-      target = std::max(target, -params_.ball_restitution * approach);
-  }
-  rows_.push_back({target, -1, 0, 3 * contact.id});
-  rows_.push_back({0, normal, mu, 3 * contact.id + 1});
-  rows_.push_back({0, normal, mu, 3 * contact.id + 2});
+  if (with_ball && params_.ball_restitution > 0) target = std::max(target, bounceTarget(contact, normal, h));
+
+  // ODE's force-dependent slip: the surfaces slide at slip x tangential force, an impulse over h.
+  const double compliance = contact.kind == ContactKind::RobotGround ? params_.ground_slip / h : 0.0;
+  const double softness = contact.kind == ContactKind::RobotGround ? params_.ground_softness / h : 0.0;
+  rows_.push_back({target, -1, 0, softness, 3 * contact.id});
+  rows_.push_back({0, normal, mu, compliance, 3 * contact.id + 1});
+  rows_.push_back({0, normal, mu, compliance, 3 * contact.id + 2});
+}
+
+// The speed apart after the ball strikes within this step, or -infinity if it does not.
+// A foot, driven by its motors, strikes from the speculative gap: the ball leaves at the speed
+// the elastic hit gives it. Off the floor the ball must not gain energy: bouncing at e times
+// the approach from the gap (the floor still up to a step's travel away) lifted it higher at
+// every bounce, and a kicked ball hopped on for ever instead of settling into a roll. So it
+// leaves the step with the energy the bounce leaves it: e^2 of its kinetic energy at impact.
+double VelocityStepper::bounceTarget(const Contact& contact, int normal_row, double h) const {
+  const double approach = J_.row(normal_row).dot(v_);  // < 0: closing, unconstrained
+  if (contact.gap_m > -approach * h) return -Infinity;                // no contact within the step
+  const double e = params_.ball_restitution;
+  if (contact.kind != ContactKind::BallGround)
+    return approach < -params_.restitution_min_speed_m_s ? -e * approach : -Infinity;
+  const double g = kGravity_m_s2, gap = std::max(0.0, contact.gap_m);
+  const double before = approach + g * h;  // the ball's speed along the normal as the step began
+  const double impact = std::sqrt(before * before + 2 * g * gap);
+  if (impact < params_.restitution_min_speed_m_s) return -Infinity;
+  // After the step: height gap + v h and speed v, with v^2 / 2 + g (gap + v h) = (e impact)^2 / 2.
+  const double radicand = g * g * h * h + e * e * impact * impact - 2 * g * gap;
+  return radicand > 0 ? -g * h + std::sqrt(radicand) : -Infinity;
 }
 
 void VelocityStepper::cycle(const JointVelocities& command, double cycle_s) {
@@ -174,16 +196,20 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
   std::array<bool, kJointCount> saturated{};
   std::array<double, kJointCount> fixed_impulse{};
   const Eigen::VectorXd v_star = v_;
+  const int contact_rows = m;
 
   for (int pass = 0; pass < kSaturationPasses; ++pass) {
+    // A joint its motor cannot hold still has its stops.
+    rows_.resize(std::size_t(contact_rows));
+    m = contact_rows;
+    for (std::size_t j = 0; j < kJointCount; ++j)
+      if (saturated[j]) m = addStopRows(j, m, h);
     free_.clear();
     prescribed_.clear();
-    // An exact motor prescribes its joint's speed; a compliant one (motor_gain > 0) leaves it
-    // free, pulled toward the target by an implicit damper of that gain.
-    const bool compliant = params_.motor_gain > 0;
+    // A motor prescribes its joint's speed unless it is saturated: then its impulse is fixed.
     for (int k = 0; k < n_; ++k) {
       const int joint = joint_of_coordinate_[std::size_t(k)];
-      (joint >= 0 && !saturated[std::size_t(joint)] && !compliant ? prescribed_ : free_).push_back(k);
+      (joint >= 0 && !saturated[std::size_t(joint)] ? prescribed_ : free_).push_back(k);
     }
     const int nr = static_cast<int>(free_.size()), ne = static_cast<int>(prescribed_.size());
     M_rr_.resize(nr, nr);
@@ -198,11 +224,6 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
       for (int i = 0; i < m; ++i) J_r_(i, a) = J_(i, ka);
       const int joint = joint_of_coordinate_[std::size_t(ka)];
       rhs_r[a] = joint >= 0 ? fixed_impulse[std::size_t(joint)] : 0.0;
-      if (compliant && joint >= 0 && !saturated[std::size_t(joint)]) {
-        const double damping = h * params_.motor_gain;
-        M_rr_(a, a) += damping;
-        rhs_r[a] += damping * (motor_target[std::size_t(joint)] - v_star[ka]);
-      }
     }
     for (int b = 0; b < ne; ++b) {
       const int kb = prescribed_[std::size_t(b)];
@@ -228,17 +249,19 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
     const Eigen::VectorXd lambda_E =
         M_rE_.transpose() * delta_r + M_EE(delta_E) - J_E_.transpose() * lambda_.head(m);
 
+    // The active set changes: a saturated motor whose joint now runs past its target pushes the
+    // wrong way (it was pinned while other motors were still exact) and is let go; a motor that
+    // needs more than its torque is pinned at it.
     bool newly_saturated = false;
-    if (compliant && pass + 1 < kSaturationPasses)
+    if (pass + 1 < kSaturationPasses)
       for (int a = 0; a < nr; ++a) {
         const int joint = joint_of_coordinate_[std::size_t(free_[std::size_t(a)])];
-        if (joint < 0 || saturated[std::size_t(joint)]) continue;
-        const double impulse = h * params_.motor_gain * (motor_target[std::size_t(joint)] - v_r[a]);
-        if (std::abs(impulse) <= motor_impulse) continue;
-        saturated[std::size_t(joint)] = true;
-        fixed_impulse[std::size_t(joint)] = std::copysign(motor_impulse, impulse);
+        if (joint < 0 || !saturated[std::size_t(joint)]) continue;
+        const double lag = motor_target[std::size_t(joint)] - v_r[a];
+        if (lag * std::copysign(1.0, fixed_impulse[std::size_t(joint)]) >= -kActiveSetTolerance_rad_s) continue;
+        saturated[std::size_t(joint)] = false;
+        fixed_impulse[std::size_t(joint)] = 0;
         newly_saturated = true;
-        m = addStopRows(std::size_t(joint), m, h);
       }
     if (pass + 1 < kSaturationPasses)
       for (int b = 0; b < ne; ++b) {
@@ -247,7 +270,6 @@ void VelocityStepper::solve(const JointVelocities& motor_target, double motor_im
         saturated[j] = true;
         fixed_impulse[j] = std::copysign(motor_impulse, lambda_E[b]);
         newly_saturated = true;
-        m = addStopRows(j, m, h);  // a joint its motor cannot hold still has its stops
       }
     if (!newly_saturated) {
       for (int a = 0; a < nr; ++a) v_[free_[std::size_t(a)]] = v_r[a];
@@ -278,7 +300,7 @@ int VelocityStepper::addStopRows(std::size_t joint, int m, double h) {
     J_.row(m).setZero();
     J_(m, uj) = sign;
     const double target = gap > 0 ? -gap / h : -params_.penetration_recovery * gap / h;
-    rows_.push_back({target, -1, 0, kLimitSlot + 2 * int(joint) + side});
+    rows_.push_back({target, -1, 0, 0, kLimitSlot + 2 * int(joint) + side});
     lambda_[m] = warm_[std::size_t(rows_.back().cache)];
     ++m;
   }
@@ -311,7 +333,8 @@ void VelocityStepper::gaussSeidel(int m) {
         hi = row.friction * lambda[row.normal_row];
         lo = -hi;
       }
-      const double updated = std::clamp(lambda[i] + (row.target - w[i]) / S(i, i), lo, hi);
+      const double updated =
+          std::clamp(lambda[i] + (row.target - w[i] - row.compliance * lambda[i]) / (S(i, i) + row.compliance), lo, hi);
       const double change = updated - lambda[i];
       if (change == 0) continue;
       lambda[i] = updated;

@@ -10,10 +10,11 @@
 //    the contacts only move the free coordinates (the torso's 6 and the ball's 6), whose mass
 //    matrix block M_rr is all the solve needs (a Schur complement). A motor that would need
 //    more than its limit is pinned at the limit, its joint joins the free coordinates with its
-//    stops, and the rest is solved again.
+//    stops, and the rest is solved again; a pinned motor whose joint then runs past its target
+//    is let go again.
 //  - per contact, a normal row (impulse >= 0, a speculative gap, a small penetration
 //    correction, restitution for the ball) and two friction rows (|impulse| <= mu * normal),
-//    by projected Gauss-Seidel on the Schur complement, warm-started from the last step.
+//    optionally softened as ODE's CFM softens them (slip, softness), by projected Gauss-Seidel on the Schur complement, warm-started from the last step.
 // Then u+ = u + h M^-1 (f - C) + M^-1 J^T lambda and q+ = q + h N(q) u+.
 // Gauss-Seidel on all rows at once does not do: the hip links weigh 0.09 kg and make the joint
 // rows so ill-conditioned that a standing robot sags and falls.
@@ -32,8 +33,9 @@ namespace skillforge::simbody {
 struct VelocityStepperParams {
   int iterations = 30;                // Gauss-Seidel sweeps per step
   double motor_torque_limit_Nm = kMotorTorqueLimit_Nm;
-  double motor_gain = 0;              // N m per rad/s of speed error; 0: the exact motor
   double ground_friction = 1.0;       // robot on the floor
+  double ground_softness = 0;         // robot on the floor: ODE's soft CFM, m/s per N (0: rigid)
+  double ground_slip = 0;             // robot on the floor: ODE's force-dependent slip, m/s per N (0: none)
   double ball_ground_friction = 1.0;
   double ball_robot_friction = 0.5;
   double ball_restitution = 0.8;      // SimSpark's ball: bounce 0.8 above 0.8 m/s
@@ -74,10 +76,12 @@ class VelocityStepper {
     double target;          // J v+ >= target (normal), = 0 within the friction cone (friction)
     int normal_row = -1;    // friction rows: their normal row; -1 for a normal row
     double friction = 0;
+    double compliance = 0;  // ODE's CFM, J v+ = target - compliance * impulse: slip, softness
     int cache = -1;         // warm-start slot
   };
   void step(const JointVelocities& command, double h);
   void addContactRows(const Contact& contact, double h);
+  double bounceTarget(const Contact& contact, int normal_row, double h) const;
   void contactRows(const Contact& contact, const SimTK::Vec3 (&directions)[3], int first_row);
   void solve(const JointVelocities& motor_target, double motor_impulse, double h);
   int addStopRows(std::size_t joint, int m, double h);
