@@ -86,14 +86,19 @@ TEST_F(OptimizeCommand, TheShippedBenchmarkJobRuns) {
 }
 
 TEST_F(OptimizeCommand, TheReadmesMainJobImprovesTheSideKick) {
-  // The thesis's side kick optimization, as shipped: 500 iterations x 5 experiments.
-  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_hcr.cfg --out " +
+  // The thesis's side kick optimization with CMA-ES, as shipped: 1,500 candidates x 10
+  // experiments, then the start and the best on 50 fresh experiments each.
+  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_cmaes.cfg --out " +
                                (dir / "main").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(readFile(dir / "main" / "summary.json"));
-  EXPECT_EQ(summary["evaluations"], 500);
+  EXPECT_EQ(summary["evaluations"], 1500);
   EXPECT_GT(summary["best"]["fitness"].get<double>(), 1.3 * summary["initial_fitness"].get<double>());
-  EXPECT_EQ(summary["best_behaviour"]["fell_fraction"].get<double>(), 0.0);
+  const auto& validated = summary["validation"];
+  const double start_m = validated["initial"]["behaviour"]["ball_distance_m"].get<double>();
+  const double best_m = validated["best"]["behaviour"]["ball_distance_m"].get<double>();
+  EXPECT_GE(best_m, 1.3 * start_m);  // the bar, on experiments no candidate has seen
+  EXPECT_LE(validated["best"]["behaviour"]["fell_fraction"].get<double>(), 0.02);
   EXPECT_TRUE(fs::exists(dir / "main" / "best.xml"));
 }
 

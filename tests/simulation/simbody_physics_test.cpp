@@ -48,6 +48,16 @@ TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
   EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.2 * d.ball_displacement_m.x);  // forward, not aside
 }
 
+TEST(SimbodyPhysics, TheStrongestForwardKickSendsTheBallFourMetresWithoutFalling) {
+  // behaviors/forward_kick_right_max.xml, the start of the distance kicks (docs/results.md).
+  Experiments e;
+  const auto d = e.runOne(experimentConfig("forward_kick_right_max.xml", kForwardKickExperiment));
+  EXPECT_EQ(d.failure, "");
+  EXPECT_FALSE(d.fell);
+  EXPECT_GE(d.ball_displacement_m.x, 4.0);
+  EXPECT_LT(std::abs(d.ball_displacement_m.y), 0.1 * d.ball_displacement_m.x);
+}
+
 TEST(SimbodyPhysics, HandMadeSideKickSendsTheBallSidewaysWithoutFalling) {
   Experiments e;
   const auto d = e.runOne(experimentConfig("side_kick_left.xml", kSideKickExperiment));
