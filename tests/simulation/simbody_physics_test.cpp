@@ -102,13 +102,19 @@ TEST(SimbodyPhysics, ABehaviourThatThrowsTheRobotOverIsDetectedAsFallen) {
   EXPECT_LT(d.agent_final_position_m.z, 0.25);
 }
 
+// A simulator with the ball at `position`, moving at `velocity`, and the robot 5 m away.
+std::unique_ptr<Simulator> ballAlone(Experiments& e, const Vec3& position, const Vec3& velocity) {
+  auto sim = e.load(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;")).makeSimulator(1);
+  sim->reset(1);
+  sim->beamAgent(-5, 0, 0);
+  sim->placeBall(position, velocity);
+  return sim;
+}
+
 TEST(SimbodyPhysics, AKickedBallRollsAndStops) {
   // SimSpark's ball sent at 3 m/s stops after about 2 m (simspark-captures/ball_roll.csv).
   Experiments e;
-  const auto sim = e.load(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;")).makeSimulator(1);
-  sim->reset(1);
-  sim->beamAgent(-5, 0, 0);
-  sim->placeBall({0, 0, 0.042}, {3, 0, 0});
+  const auto sim = ballAlone(e, {0, 0, 0.042}, {3, 0, 0});
   JointVelocities still{};
   for (int k = 0; k < 500; ++k) sim->step(still);
   const GroundTruth g = sim->groundTruth();
@@ -121,10 +127,7 @@ TEST(SimbodyPhysics, ABouncingBallSettlesOnTheFloor) {
   // Dropped from 0.3 m (it lands at 2.4 m/s), the ball bounces lower each time and then rests:
   // a bounce must not put energy in, or a chipped ball would hop on instead of rolling.
   Experiments e;
-  const auto sim = e.load(experimentConfig("stand.xml", "waitBefore = 0.0; waitAfter = 0.0;")).makeSimulator(1);
-  sim->reset(1);
-  sim->beamAgent(-5, 0, 0);
-  sim->placeBall({0, 0, 0.3}, {0.5, 0, 0});
+  const auto sim = ballAlone(e, {0, 0, 0.3}, {0.5, 0, 0});
   JointVelocities still{};
   double highest_after_first_bounce = 0, lowest = 1;
   bool bounced = false;
