@@ -14,7 +14,8 @@
 //    is let go again.
 //  - per contact, a normal row (impulse >= 0, a speculative gap, a small penetration
 //    correction, restitution for the ball) and two friction rows (|impulse| <= mu * normal),
-//    optionally softened as ODE's CFM softens them (slip, softness), by projected Gauss-Seidel on the Schur complement, warm-started from the last step.
+//    optionally softened as ODE's CFM softens them (slip, softness), by projected
+//    Gauss-Seidel on the Schur complement, warm-started from the last step.
 // Then u+ = u + h M^-1 (f - C) + M^-1 J^T lambda and q+ = q + h N(q) u+.
 // Gauss-Seidel on all rows at once does not do: the hip links weigh 0.09 kg and make the joint
 // rows so ill-conditioned that a standing robot sags and falls.
