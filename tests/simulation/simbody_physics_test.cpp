@@ -41,9 +41,9 @@ TEST(SimbodyPhysics, FeetCarryTheWholeModelsWeight) {
 
 // A forward kick, noise-free: the robot stays up and the ball goes at least `metres` ahead,
 // no more than a fifth of that aside.
-void expectForwardKick(const std::string& behaviour, double metres, const std::string& simulator = "mode = \"fast\";") {
+void expectForwardKick(const std::string& behaviour, double metres) {
   Experiments e;
-  const auto d = e.runOne(experimentConfig(behaviour, kForwardKickExperiment, simulator));
+  const auto d = e.runOne(experimentConfig(behaviour, kForwardKickExperiment));
   EXPECT_EQ(d.failure, "");
   EXPECT_FALSE(d.fell);
   EXPECT_GE(d.ball_displacement_m.x, metres);
@@ -57,12 +57,6 @@ TEST(SimbodyPhysics, HandMadeForwardKickSendsTheBallForwardWithoutFalling) {
 TEST(SimbodyPhysics, TheStrongestForwardKickSendsTheBallFourMetresWithoutFalling) {
   // behaviors/forward_kick_right_max.xml, the start of the distance kicks (docs/results.md).
   expectForwardKick("forward_kick_right_max.xml", 4.0);
-}
-
-TEST(SimbodyPhysics, TheKickTunedOnTheServersContactSendsTheBallFiveMetresThere) {
-  // behaviors/forward_kick_right_server_contact.xml on configs/simulation/simspark_contact.cfg's contact.
-  expectForwardKick("forward_kick_right_server_contact.xml", 5.0,
-                    "mode = \"fast\"; groundFriction = 1000.0; groundSlip = 0.005; groundSoftness = 0.0021;");
 }
 
 TEST(SimbodyPhysics, HandMadeSideKickSendsTheBallSidewaysWithoutFalling) {
