@@ -2,8 +2,12 @@
 
 #include <libconfig.h++>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <regex>
 #include <sstream>
+#include <vector>
 
 #include "nearest_name.hpp"
 
@@ -16,18 +20,54 @@ std::string formatNumber(double v) {
   return out.str();
 }
 
-// The file a setting was read from: an @include'd file's settings name it (libconfig gives its
-// name as written, relative to the including file's folder), so their lines and relative paths
-// are right.
-std::string sourceFile(const libconfig::Setting& s, const std::string& file) {
-  const char* source = s.getSourceFile();
-  if (!source || file == source) return file;
-  const std::filesystem::path included(source);
-  if (included.is_absolute()) return included.string();
-  return (std::filesystem::path(file).parent_path() / included).string();
+// A config with its @include lines replaced by the included files' text, as libconfig would
+// read it, and where each of its lines came from. SkillForge expands includes itself: Debian's
+// libconfig 1.5 prefixes its include folder even to an absolute path, and its errors name
+// neither the file it could not open nor the files of a cycle.
+struct ExpandedConfig {
+  std::string text;
+  std::vector<SourceLocation> origin;  // origin[k]: line k + 1 of text
+
+  SourceLocation at(int line) const {
+    if (line >= 1 && static_cast<std::size_t>(line) <= origin.size()) return origin[static_cast<std::size_t>(line - 1)];
+    return origin.empty() ? SourceLocation{} : SourceLocation{origin.back().file, 0};
+  }
+};
+
+void expandInto(const std::filesystem::path& file, ExpandedConfig& out, std::vector<std::string>& chain,
+                const SourceLocation& included_at) {
+  const std::string name = file.string();
+  std::ifstream in(file);
+  if (!in) {
+    if (included_at.file.empty())
+      throw InputError(name + ": cannot read the config file (does it exist? is it readable?)");
+    throw InputError(included_at.describe() + ": cannot open the included file " + name +
+                     " (an @include path is relative to the file that includes it)");
+  }
+  if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
+    std::string cycle;
+    for (const std::string& f : chain) cycle += f + " -> ";
+    throw InputError(included_at.describe() + ": @include cycle: " + cycle + name + "; remove one of these includes");
+  }
+  chain.push_back(name);
+  static const std::regex include_line(R"re(^\s*@include\s+"([^"]*)"\s*(#.*|//.*)?$)re");
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::smatch m;
+    if (std::regex_match(line, m, include_line)) {
+      std::filesystem::path included(m[1].str());
+      if (included.is_relative()) included = file.parent_path() / included;
+      expandInto(included, out, chain, {name, number});
+      continue;
+    }
+    out.text += line;
+    out.text += '\n';
+    out.origin.push_back({name, number});
+  }
+  chain.pop_back();
 }
 
-Value convert(const libconfig::Setting& s, const std::string& file, const std::string& path) {
+Value convert(const libconfig::Setting& s, const ExpandedConfig& source, const std::string& path) {
   Value v;
   switch (s.getType()) {
     case libconfig::Setting::TypeInt:  // libconfig converts an Int only to int, not long long
@@ -49,7 +89,7 @@ Value convert(const libconfig::Setting& s, const std::string& file, const std::s
     case libconfig::Setting::TypeList: {
       Value::Items items;
       for (int i = 0; i < s.getLength(); ++i)
-        items.push_back(convert(s[i], file, path + "[" + std::to_string(i) + "]"));
+        items.push_back(convert(s[i], source, path + "[" + std::to_string(i) + "]"));
       v = Value(std::move(items));
       break;
     }
@@ -57,15 +97,15 @@ Value convert(const libconfig::Setting& s, const std::string& file, const std::s
       v = Value::group();
       for (int i = 0; i < s.getLength(); ++i) {
         const std::string key = s[i].getName();
-        v.members().emplace_back(key, convert(s[i], file, path.empty() ? key : path + "." + key));
+        v.members().emplace_back(key, convert(s[i], source, path.empty() ? key : path + "." + key));
       }
       break;
     }
     default:
-      throw InputError(file + ":" + std::to_string(s.getSourceLine()) + ": '" + path +
+      throw InputError(source.at(static_cast<int>(s.getSourceLine())).describe() + ": '" + path +
                        "' has a type SkillForge does not read");
   }
-  v.where = {sourceFile(s, file), static_cast<int>(s.getSourceLine())};
+  v.where = source.at(static_cast<int>(s.getSourceLine()));
   v.path = path;
   return v;
 }
@@ -99,19 +139,17 @@ void checkType(const Value& value, const SettingSpec& spec) {
 
 Settings readConfigFile(const std::filesystem::path& file) {
   const std::string name = file.string();
+  ExpandedConfig source;
+  std::vector<std::string> chain;
+  expandInto(file, source, chain, {});
   libconfig::Config config;
-  // @include "other.cfg" is relative to the including file, like every path in a config.
-  const std::string folder = file.parent_path().empty() ? "." : file.parent_path().string();
-  config.setIncludeDir(folder.c_str());
   try {
-    config.readFile(name.c_str());
-  } catch (const libconfig::FileIOException&) {
-    throw InputError(name + ": cannot read the config file (does it exist? is it readable?)");
+    config.readString(source.text);
   } catch (const libconfig::ParseException& e) {
-    throw InputError(name + ":" + std::to_string(e.getLine()) + ": " + e.getError() +
+    throw InputError(source.at(e.getLine()).describe() + ": " + e.getError() +
                      " (libconfig syntax: key = value; groups { }, lists ( ), arrays [ ])");
   }
-  Value root = convert(config.getRoot(), name, "");
+  Value root = convert(config.getRoot(), source, "");
   root.where = {name, 0};
   return root;
 }

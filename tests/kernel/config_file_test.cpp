@@ -104,6 +104,33 @@ TEST_F(ConfigFile, RelativePathsAreRelativeToTheConfig) {
   EXPECT_EQ(resolveConfigPath(s.at("abs")), std::filesystem::path("/x/y"));
 }
 
+TEST_F(ConfigFile, AnAbsoluteIncludeWorksAndAMissingOneIsNamed) {
+  const auto shared = test::writeConfig(dir, "shared.inc", "popSize = 4;\n");
+  std::filesystem::create_directories(dir / "elsewhere");
+  const Settings s = readConfigFile(test::writeConfig(dir / "elsewhere", "c.cfg", "@include \"" + shared + "\"\nname = \"x\";\n"));
+  EXPECT_EQ(s.at("popSize").asInt(), 4);
+  EXPECT_EQ(s.at("popSize").where.describe(), shared + ":1");
+  const auto broken = test::writeConfig(dir, "b.cfg", "name = \"x\";\n@include \"/no/such/file.cfg\"\n");
+  EXPECT_EQ(errorOf([&] { readConfigFile(broken); }),
+            broken + ":2: cannot open the included file /no/such/file.cfg (an @include path is relative to the file that "
+                     "includes it)");
+}
+
+TEST_F(ConfigFile, AnIncludeCycleNamesItsFiles) {
+  test::writeConfig(dir, "a.inc", "@include \"b.inc\"\n");
+  test::writeConfig(dir, "b.inc", "x = 1;\n@include \"a.inc\"\n");
+  const std::string error = errorOf([&] { readConfigFile(test::writeConfig(dir, "top.cfg", "@include \"a.inc\"\n")); });
+  EXPECT_NE(error.find("@include cycle: "), std::string::npos) << error;
+  EXPECT_NE(error.find("a.inc -> "), std::string::npos) << error;
+  EXPECT_NE(error.find("b.inc -> "), std::string::npos) << error;
+}
+
+TEST_F(ConfigFile, ASyntaxErrorInAnIncludedFileNamesThatFileAndLine) {
+  test::writeConfig(dir, "bad.inc", "a = 1;\nb = ;\n");
+  const std::string error = errorOf([&] { readConfigFile(test::writeConfig(dir, "top.cfg", "x = 1;\n@include \"bad.inc\"\n")); });
+  EXPECT_EQ(error.rfind((dir / "bad.inc").string() + ":2: ", 0), 0u) << error;
+}
+
 TEST_F(ConfigFile, AnIncludedFileIsRelativeToTheIncludingOneAndNamedInErrors) {
   std::filesystem::create_directories(dir / "sub");
   test::writeConfig(dir / "sub", "shared.inc", "# shared\nbehaviour = \"walk.xml\";\npopSize = 1;\n");
