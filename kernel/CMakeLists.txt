@@ -70,7 +70,8 @@ add_executable(skillforge
   app/command_plan.cpp
   app/command_fidelity.cpp
   app/command_view.cpp
-  app/command_calibrate.cpp)
+  app/command_calibrate.cpp
+  app/simulator_option.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

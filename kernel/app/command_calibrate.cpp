@@ -7,6 +7,7 @@
 
 #include "calibration.hpp"
 #include "commands.hpp"
+#include "simulator_option.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {
@@ -14,17 +15,19 @@ namespace skillforge::cli {
 void addCalibrateCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("calibrate", "Measure what each action of a planning domain does on the simulator");
   struct Args {
-    std::string domain, out;
+    std::string domain, out, simulator;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("DOMAIN", args->domain, "the domain file (with Behaviours = { ... })")->required();
   cmd->add_option("--out", args->out, "where the calibrated domain goes (default: print it)");
+  addSimulatorOption(*cmd, args->simulator);
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     const kernel::PlanningDomain domain = kernel::PlanningDomain::read(args->domain);
     if (!args->out.empty() && !std::ofstream(args->out, std::ios::app))
       throw InputError(args->out + ": cannot write the calibrated domain here");
-    const auto measured = kernel::calibrateDomain(domain, registry);
+    const auto measured = kernel::calibrateDomain(domain, registry, simulatorReplacement(args->simulator),
+                                                  std::filesystem::path(args->out).parent_path().string());
     const std::string text = kernel::calibratedDomainText(domain, measured, args->out.empty() ? args->domain : args->out);
     int falls = 0;
     for (const auto& m : measured) {

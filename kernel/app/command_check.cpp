@@ -9,33 +9,39 @@
 #include "plan_execution.hpp"
 #include "plan_job.hpp"
 #include "run_job.hpp"
+#include "simulator_option.hpp"
 
 namespace skillforge::cli {
 
 void addCheckCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("check", "Check a config (optimize, run or plan) and load every plugin it names");
   auto config = std::make_shared<std::string>();
+  auto simulator_file = std::make_shared<std::string>();
   cmd->add_option("CONFIG", *config, "the config file")->required();
-  cmd->callback([config, &exit_code] {
+  addSimulatorOption(*cmd, *simulator_file);
+  cmd->callback([config, simulator_file, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
+    const std::optional<Value> simulator = simulatorReplacement(*simulator_file);
     const Settings given = kernel::readConfigFile(*config);
     const char* kind;
     bool optimize = false;
     for (const char* key : {"algorithm", "objective", "objectiveScript", "budget", "nMax", "problem"})
       optimize = optimize || given.find(key) != nullptr;
     if (optimize) {
-      kernel::OptimizeJob job(*config, registry, {});
+      kernel::OptimizeOverrides overrides;
+      overrides.simulator = simulator;
+      kernel::OptimizeJob job(*config, registry, overrides);
       kind = "an optimize config";
     } else if (given.find("domain")) {
       kernel::PlanJob job(*config, registry);
       kind = "a plan config";
       // With an execution group, its simulator and every action's behaviour are checked too.
       if (given.find("execution")) {
-        const kernel::PlanExecutor executor(job, registry);
+        const kernel::PlanExecutor executor(job, registry, simulator);
         kind = "a plan config, executable";
       }
     } else {
-      kernel::RunJob job(*config, registry, std::nullopt);
+      kernel::RunJob job(*config, registry, std::nullopt, simulator);
       kind = "a run config";
     }
     std::cout << *config << ": ok (" << kind << ")\n";

@@ -8,6 +8,7 @@
 #include "fidelity.hpp"
 #include "plugin_objects.hpp"
 #include "plugin_selection.hpp"
+#include "simulator_option.hpp"
 
 namespace skillforge::cli {
 
@@ -18,19 +19,15 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--simulator", args->config, "a config with simulator = { ... } (default: simbody, fast mode)");
+  addSimulatorOption(*cmd, args->config);
   cmd->add_option("--captures", args->captures, "the simspark-captures folder");
   cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
-    Value group = Value::group();
-    if (!args->config.empty()) {
-      const Settings config = kernel::readConfigFile(args->config);
-      if (const Value* s = config.find("simulator")) group = *s;
-    }
-    const kernel::SelectedPlugin selected = kernel::selectSimulator(registry, group);
-    const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1});
+    const kernel::SelectedPlugin selected =
+        kernel::selectSimulator(registry, Value::group(), simulatorReplacement(args->config));
+    const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
     if (args->json) {
       std::cout << kernel::toJson(r).dump(2) << '\n';

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "optimize_job.hpp"
+#include "simulator_option.hpp"
 
 namespace skillforge::cli {
 namespace {
@@ -18,7 +19,7 @@ extern "C" void onInterrupt(int) { g_stop = true; }
 void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
   struct Args {
-    std::string config, out, resume;
+    std::string config, out, resume, simulator;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -26,10 +27,12 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
   cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
   cmd->add_option("--resume", args->resume, "continue the interrupted run in this directory, from its log");
+  addSimulatorOption(*cmd, args->simulator);
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
     if (seed->count()) overrides.seed = args->seed;
+    overrides.simulator = simulatorReplacement(args->simulator);
     kernel::OptimizeJob job(args->config, registry, overrides);
     if (!args->resume.empty() && !args->out.empty())
       throw InputError("--resume DIR continues the run in DIR; do not give --out with it");

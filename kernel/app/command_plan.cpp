@@ -14,6 +14,7 @@
 #include "replay_recorder.hpp"
 #include "plan_replay.hpp"
 #include "plan_svg.hpp"
+#include "simulator_option.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {
@@ -37,7 +38,7 @@ void printPlan(const kernel::PlanOutcome& plan, const std::filesystem::path& pic
 void addPlanCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plan", "Plan the behaviours that bring the agent to a pose, and draw the plan");
   struct Args {
-    std::string config, out, record;
+    std::string config, out, record, simulator;
     bool json = false, execute = false;
   };
   auto args = std::make_shared<Args>();
@@ -48,12 +49,13 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                 "execute the plan on the simulator of the config's `execution` group, replanning as it goes");
   cmd->add_option("--record", args->record,
                   "record a replay for `skillforge view`: the predicted poses, or with --execute the simulation");
+  addSimulatorOption(*cmd, args->simulator)->needs(cmd->get_option("--execute"));
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::PlanJob job(args->config, registry);
     // An execution's behaviours and simulator are checked before anything is written.
     std::optional<kernel::PlanExecutor> executor;
-    if (args->execute) executor.emplace(job, registry);
+    if (args->execute) executor.emplace(job, registry, simulatorReplacement(args->simulator));
     const kernel::PlanOutcome plan = job.plan();
     const std::filesystem::path dir =
         args->out.empty() ? std::filesystem::path("runs") / job.name() : std::filesystem::path(args->out);
@@ -72,7 +74,8 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       return;
     }
     kernel::ReplayRecorder recorder(title + ", executed");
-    const kernel::ExecutionOutcome run = executor->execute(job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer());
+    const kernel::ExecutionOutcome run =
+        executor->execute(job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(1) << "executed in " << run.duration_s << " s, " << run.executed.size()
             << " behaviours, " << run.replans << " replans, final error " << std::setprecision(2) << run.position_error_m

@@ -56,12 +56,13 @@ std::string preconditions(const std::vector<Precondition>& list) {
 
 }  // namespace
 
-std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, PluginRegistry& registry) {
+std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, PluginRegistry& registry,
+                                               const std::optional<Value>& replacement, const std::string& diagnostics_dir) {
   const Settings file = readConfigFile(domain.file);
   Value given = Value::group();
   if (const Value* group = file.find("Calibration")) given = *group;
   const Settings s = applySchema(given, calibrationSchema(), "the Calibration of " + domain.file.string());
-  const SelectedPlugin simulator = selectSimulator(registry, s.at("simulator"));
+  const SelectedPlugin simulator = selectSimulator(registry, s.at("simulator"), replacement);
   LoadedBehaviour prepare;
   if (const Value& p = s.at("prepare"); !p.asString().empty()) prepare = loadBehaviour(registry, resolveConfigPath(p), p);
   const int repetitions = static_cast<int>(s.integer("repetitions")), warmup = static_cast<int>(s.integer("warmup"));
@@ -72,7 +73,7 @@ std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, Plu
   gains.kp = s.real("controllerGain");
 
   // One simulator for every experiment: reset() makes each independent of what ran before.
-  const auto sim = makeSimulator(*simulator.plugin, SimulatorContext{simulator.settings, seed});
+  const auto sim = makeSimulator(*simulator.plugin, SimulatorContext{simulator.settings, seed, diagnostics_dir});
   const double h = sim->cycle_s();
   std::vector<ActionCalibration> out;
   for (std::size_t a = 0; a < domain.actions.size(); ++a) {

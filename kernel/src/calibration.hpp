@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,11 @@ struct ActionCalibration {
 
 // Runs every action of the domain (each must have a behaviour). Throws InputError for a bad
 // Calibration group or a behaviour that does not load.
-std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, PluginRegistry& registry);
+// `simulator` (from --simulator FILE) replaces the Calibration's simulator group; the simulator
+// leaves what a user needs to debug a failure in `diagnostics_dir`.
+std::vector<ActionCalibration> calibrateDomain(const PlanningDomain& domain, PluginRegistry& registry,
+                                               const std::optional<Value>& simulator = std::nullopt,
+                                               const std::string& diagnostics_dir = {});
 
 // The domain file again with the measured Time, DeltaX, DeltaY and DeltaT (std in a comment),
 // and its behaviours and calibration settings, relative to where it will be written.

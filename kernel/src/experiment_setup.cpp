@@ -1,5 +1,8 @@
 #include "experiment_setup.hpp"
 
+#include <iostream>
+#include <mutex>
+
 #include "behaviour_loader.hpp"
 #include "config_file.hpp"
 #include "plugin_objects.hpp"
@@ -16,8 +19,8 @@ SettingsSchema ExperimentSetup::schema() {
   };
 }
 
-ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry) {
-  simulator_ = selectSimulator(registry, config.at("simulator"));
+ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry, const std::optional<Value>& simulator) {
+  simulator_ = selectSimulator(registry, config.at("simulator"), simulator);
 
   const Value& behaviour_group = config.at("behaviour");
   const Value* file = behaviour_group.find("file");
@@ -33,11 +36,11 @@ ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registr
   num_exp_ = static_cast<int>(experiment.integer("numExp"));
   const Value& prepare = experiment.at("prepare");
   if (!prepare.asString().empty()) prepare_ = loadBehaviour(registry, resolveConfigPath(prepare), prepare);
-  makeSimulator(0);  // bad simulator settings fail here, before any work
+  checkSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, 0, {}});  // bad settings fail before any work
 }
 
 std::unique_ptr<Simulator> ExperimentSetup::makeSimulator(std::uint64_t seed) const {
-  return kernel::makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed});
+  return kernel::makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed, diagnostics_dir_.string()});
 }
 
 ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
@@ -52,6 +55,12 @@ ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector&
     try {
       return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
     } catch (const SimulatorRestarted& e) {
+      {  // whole lines, whichever worker says it
+        static std::mutex stderr_lines;
+        const std::lock_guard<std::mutex> lock(stderr_lines);
+        std::cerr << "skillforge: note: " << e.what()
+                  << (attempt < kAttempts ? "; the experiment runs again\n" : "; giving up on this experiment\n");
+      }
       if (attempt == kAttempts) {
         ExperimentData failed;
         failed.failure = std::string(e.what()) + " (gave up after " + std::to_string(kAttempts) + " attempts)";

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "behaviour_loader.hpp"
 #include "experiment.hpp"
@@ -24,8 +25,9 @@ class ExperimentSetup {
   // The top-level settings it reads; a job's schema includes them.
   static SettingsSchema schema();
 
-  // From a checked config. Throws InputError for anything wrong in these groups.
-  ExperimentSetup(const Settings& config, PluginRegistry& registry);
+  // From a checked config; `simulator` (from --simulator FILE) replaces its simulator group.
+  // Throws InputError for anything wrong in these groups. No simulator is built.
+  ExperimentSetup(const Settings& config, PluginRegistry& registry, const std::optional<Value>& simulator = std::nullopt);
 
   const SkillModel& behaviour() const { return *behaviour_; }
   const std::filesystem::path& behaviourFile() const { return behaviour_file_; }
@@ -36,6 +38,8 @@ class ExperimentSetup {
 
   // A new, independent simulator instance (one per worker).
   std::unique_ptr<Simulator> makeSimulator(std::uint64_t seed) const;
+  // Where simulators leave what a user needs to debug a failure (the run directory).
+  void setDiagnosticsDir(std::filesystem::path dir) { diagnostics_dir_ = std::move(dir); }
 
   // Runs one experiment of the behaviour with these parameter values on `simulator`.
   ExperimentData run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
@@ -43,7 +47,7 @@ class ExperimentSetup {
 
  private:
   SelectedPlugin simulator_, skill_;
-  std::filesystem::path behaviour_file_;
+  std::filesystem::path behaviour_file_, diagnostics_dir_;
   std::unique_ptr<SkillModel> behaviour_;
   LoadedBehaviour prepare_;  // none: no model
   ExperimentProtocol protocol_;

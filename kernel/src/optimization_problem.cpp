@@ -157,9 +157,9 @@ nlohmann::ordered_json BehaviourOptimization::summarizeBest(const Evaluation& be
 
 std::optional<Replay> BehaviourOptimization::replayOf(const ParameterVector& x, std::uint64_t item,
                                                      const std::string& title) const {
-  const std::unique_ptr<Simulator> simulator = setup_->makeSimulator(noise_seed_);
+  if (!replay_simulator_) replay_simulator_ = setup_->makeSimulator(noise_seed_);
   ReplayRecorder recorder(title);
-  setup_->run(*simulator, x, itemSeed(noise_seed_, item), recorder.observer());
+  setup_->run(*replay_simulator_, x, itemSeed(noise_seed_, item), recorder.observer());
   return recorder.replay();
 }
 

@@ -23,6 +23,8 @@ class OptimizationProblem {
   virtual ~OptimizationProblem() = default;
   virtual const SearchSpace& space() const = 0;
   virtual int repetitions() const { return 1; }
+  // Where its workers may leave what a user needs to debug a failure (a crashed server's log).
+  virtual void setRunDirectory(const std::filesystem::path&) {}
   // A worker evaluates one work item; its id seeds whatever is random in it.
   virtual std::unique_ptr<Worker> makeWorker(std::size_t index) const = 0;
   // What it is, for summary.json.
@@ -62,6 +64,7 @@ class BehaviourOptimization final : public OptimizationProblem {
   int repetitions() const override { return repetitions_; }
   // numExp repetitions that would be identical (no noise at all) are run once.
   void runOnce() { repetitions_ = 1; }
+  void setRunDirectory(const std::filesystem::path& dir) override { setup_->setDiagnosticsDir(dir); }
   std::unique_ptr<Worker> makeWorker(std::size_t) const override;
   nlohmann::ordered_json describe() const override;
   void saveBest(const ParameterVector& best, const std::filesystem::path& run_dir) const override;
@@ -71,6 +74,7 @@ class BehaviourOptimization final : public OptimizationProblem {
 
  private:
   std::unique_ptr<ExperimentSetup> setup_;
+  mutable std::unique_ptr<Simulator> replay_simulator_;  // one for every replay (a server is slow to start)
   ObjectiveFactory objective_;
   std::uint64_t noise_seed_;
   int repetitions_;

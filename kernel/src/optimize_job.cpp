@@ -125,7 +125,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
     problem_ = std::make_unique<BenchmarkOptimization>(
         applySchema(config.at("problem"), BenchmarkProblem::schema(), "the benchmark problem"), deriveSeed(seed_, 1));
   } else {
-    auto setup = std::make_unique<ExperimentSetup>(config, registry);
+    auto setup = std::make_unique<ExperimentSetup>(config, registry, overrides.simulator);
     problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config, registry), deriveSeed(seed_, 1));
   }
   repetitions_ = problem_->repetitions();
@@ -231,6 +231,7 @@ void OptimizeJob::writeReport(const fs::path& run_dir, const BestSoFar& best, st
 OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, const RunOptions& options) {
   // The executor first: on an MPI worker rank, open() serves evaluations until the controller
   // is done, and such a process must touch no file of the run.
+  problem_->setRunDirectory(run_dir);
   executor_instance_->open([&](std::size_t index) { return problem_->makeWorker(index); });
   if (!executor_instance_->isController()) return {run_dir, 0, false, 0, "served evaluations", false};
 

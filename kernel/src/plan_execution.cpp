@@ -27,9 +27,10 @@ SettingsSchema PlanExecutor::schema() {
   };
 }
 
-PlanExecutor::PlanExecutor(const PlanJob& job, PluginRegistry& registry) : job_(job) {
+PlanExecutor::PlanExecutor(const PlanJob& job, PluginRegistry& registry, const std::optional<Value>& simulator)
+    : job_(job) {
   const Settings s = applySchema(job.execution(), schema(), "the execution");
-  simulator_ = selectSimulator(registry, s.at("simulator"));
+  simulator_ = selectSimulator(registry, s.at("simulator"), simulator);
   const Value& replan = s.at("replan");
   if (replan.asString() != "behaviour" && replan.asString() != "cycle")
     throw InputError(replan.where.describe() + ": 'replan' must be \"behaviour\" or \"cycle\"");
@@ -49,12 +50,14 @@ PlanExecutor::PlanExecutor(const PlanJob& job, PluginRegistry& registry) : job_(
     where.path = "Behaviours." + action.name;
     behaviours_.emplace(action.name, loadBehaviour(registry, action.behaviour, where));
   }
-  makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, 0});  // bad settings fail now
+  checkSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, 0, {}});  // bad settings fail now
 }
 
-ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& observer) const {
+ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& observer,
+                                       const std::string& diagnostics_dir) const {
   ExecutionOutcome out;
-  const std::unique_ptr<Simulator> sim = makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed});
+  const std::unique_ptr<Simulator> sim =
+      makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed, diagnostics_dir});
   const PlanningSpec& spec = job_.spec();
   const double h = sim->cycle_s();
   JointController controller(controller_);

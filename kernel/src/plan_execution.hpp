@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,12 @@ class PlanExecutor {
   static SettingsSchema schema();
   // Reads the job's `execution` group and loads every action's behaviour. Throws InputError for
   // an action of the domain without a behaviour (Behaviours = { ... } in the domain file).
-  PlanExecutor(const PlanJob& job, PluginRegistry& registry);
+  // `simulator` (from --simulator FILE) replaces the execution's simulator group.
+  PlanExecutor(const PlanJob& job, PluginRegistry& registry, const std::optional<Value>& simulator = std::nullopt);
 
-  ExecutionOutcome execute(std::uint64_t seed, const CycleObserver& observer = {}) const;
+  // `diagnostics_dir`: where the simulator may leave what a user needs to debug a failure.
+  ExecutionOutcome execute(std::uint64_t seed, const CycleObserver& observer = {},
+                           const std::string& diagnostics_dir = {}) const;
 
  private:
   const PlanJob& job_;

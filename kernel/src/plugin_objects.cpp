@@ -231,6 +231,20 @@ std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const Simu
   return std::make_unique<CheckedSimulator>(std::move(made), plugin.label());
 }
 
+void checkSimulator(const PluginLibrary& plugin, const SimulatorContext& context) {
+  using Check = int (*)(const Settings&, FactoryError&) noexcept;
+  const auto check = reinterpret_cast<Check>(plugin.symbol("skillforge_check_settings"));
+  FactoryError error;
+  if (!check || check(context.settings, error) == 0) {
+    makeSimulator(plugin, context);
+    return;
+  }
+  if (!error.failed) return;
+  const std::string message = plugin.label() + ": " + oneLine(error.message.c_str());
+  if (error.bad_input) throw InputError(message);
+  throw RuntimeError(message);
+}
+
 std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context) {
   auto made = createFromPlugin<SkillModel>(plugin, "skillforge_create_skill", context);
   return std::make_unique<CheckedSkillModel>(std::move(made), plugin.label(), plugin.keepAlive());

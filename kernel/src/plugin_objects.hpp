@@ -23,6 +23,9 @@ std::unique_ptr<Executor> makeExecutor(const PluginLibrary& plugin, const Execut
 // The skills it builds also keep the library loaded and name the plugin in their errors.
 std::unique_ptr<SkillModel> makeSkillModel(const PluginLibrary& plugin, const SkillModelContext& context);
 std::unique_ptr<Simulator> makeSimulator(const PluginLibrary& plugin, const SimulatorContext& context);
+// Checks a simulator's settings before any work: with the plugin's checkSettings() when it has
+// one (no world is built, no server started), else by building an instance and dropping it.
+void checkSimulator(const PluginLibrary& plugin, const SimulatorContext& context);
 std::unique_ptr<SearchMethod> makeSearchMethod(const PluginLibrary& plugin, const SearchMethodContext& context);
 // Its score() must be finite, or the error names the plugin.
 std::unique_ptr<skillforge::Objective> makeObjective(const PluginLibrary& plugin, const ObjectiveContext& context);

@@ -23,7 +23,17 @@ SelectedPlugin selectPlugin(PluginRegistry& registry, PluginKind kind, const Val
   return selected;
 }
 
-SelectedPlugin selectSimulator(PluginRegistry& registry, Value group) {
+Value readSimulatorFile(const std::filesystem::path& file) {
+  const Settings config = readConfigFile(file);
+  const Value* group = config.find("simulator");
+  if (!group || !group->is(Value::Type::Group))
+    throw InputError(file.string() + ": --simulator needs a file with simulator = { name = \"...\"; ... }; "
+                     "(e.g. configs/simulation/simspark.cfg)");
+  return *group;
+}
+
+SelectedPlugin selectSimulator(PluginRegistry& registry, Value group, const std::optional<Value>& replacement) {
+  if (replacement) group = *replacement;
   if (!group.find("name")) group.set("name", Value("simbody"));
   return selectPlugin(registry, PluginKind::Simulator, group);
 }

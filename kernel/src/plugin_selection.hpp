@@ -2,6 +2,8 @@
 //   algorithm = { name = "ga"; popSize = 40; };
 #pragma once
 
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "plugin_registry.hpp"
@@ -17,7 +19,13 @@ struct SelectedPlugin {
 // Throws InputError for a missing or unknown name and for settings the plugin does not accept.
 SelectedPlugin selectPlugin(PluginRegistry& registry, PluginKind kind, const Value& group);
 
-// A `simulator = { ... }` group: the embedded Simbody simulator when it names none.
-SelectedPlugin selectSimulator(PluginRegistry& registry, Value group);
+// `--simulator FILE`: the `simulator = { ... }` group of FILE, which takes the place of a
+// config's. Throws InputError when FILE cannot be read or has no such group.
+Value readSimulatorFile(const std::filesystem::path& file);
+
+// A `simulator = { ... }` group: the embedded Simbody simulator when it names none;
+// `replacement` (from --simulator FILE) instead of it when given.
+SelectedPlugin selectSimulator(PluginRegistry& registry, Value group,
+                               const std::optional<Value>& replacement = std::nullopt);
 
 }  // namespace skillforge::kernel

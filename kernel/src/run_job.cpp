@@ -21,7 +21,7 @@ std::uint64_t RunJob::experimentSeed(std::uint64_t run_seed, std::uint64_t k) {
 }
 
 RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registry,
-               std::optional<std::uint64_t> seed) {
+               std::optional<std::uint64_t> seed, const std::optional<Value>& simulator) {
   // Settings only an optimization uses may be in the same file: a run ignores them.
   Settings given = readConfigFile(config_file);
   Settings mine = Value::group();
@@ -34,7 +34,7 @@ RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registr
   const Settings config = applySchema(mine, own, "a run config");
   seed_ = seed ? *seed : static_cast<std::uint64_t>(config.integer("seed"));
   for (const Value& file : config.at("plugins").items()) registry.addFile(file);
-  setup_ = std::make_unique<ExperimentSetup>(config, registry);
+  setup_ = std::make_unique<ExperimentSetup>(config, registry, simulator);
 }
 
 std::vector<ExperimentData> RunJob::run(const CycleObserver& observer) const {

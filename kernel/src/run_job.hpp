@@ -16,9 +16,12 @@ class RunJob {
   static SettingsSchema schema();
 
   // Throws InputError for anything wrong in the config or its plugins.
-  RunJob(const std::filesystem::path& config_file, PluginRegistry& registry, std::optional<std::uint64_t> seed);
+  // `simulator` (from --simulator FILE) replaces the config's simulator group.
+  RunJob(const std::filesystem::path& config_file, PluginRegistry& registry, std::optional<std::uint64_t> seed,
+         const std::optional<Value>& simulator = std::nullopt);
 
   const ExperimentSetup& setup() const { return *setup_; }
+  ExperimentSetup& setup() { return *setup_; }
   std::uint64_t seed() const { return seed_; }
 
   // The experiments, in order; a failed one has its `failure` set.

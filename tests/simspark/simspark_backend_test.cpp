@@ -17,6 +17,7 @@
 #include "tcp_connection.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
+#include "cli_expect.hpp"
 #include "run_command.hpp"
 
 namespace skillforge::test {
@@ -65,7 +66,7 @@ std::unique_ptr<Simulator> connect(const FakeServer& server, kernel::PluginRegis
   group.set("timeout", Value(5.0));
   const auto selected = kernel::selectPlugin(registry, PluginKind::Simulator, group);
   settings = selected.settings;
-  return kernel::makeSimulator(*selected.plugin, SimulatorContext{settings, 1});
+  return kernel::makeSimulator(*selected.plugin, SimulatorContext{settings, 1, {}});
 }
 
 TEST(SimsparkBackend, HandshakeLockStepCyclesAndPerception) {
@@ -79,8 +80,9 @@ TEST(SimsparkBackend, HandshakeLockStepCyclesAndPerception) {
   command[kJoints.size() - 3] = 0.5;  // rle4
   for (int k = 0; k < 60; ++k) {
     const Perception& p = sim->step(command);
-    // Percepts 0 and 1 answer (scene) and (init); the connection's 2 cycles took 2 and 3.
-    const simspark::Percept expected = simspark::parsePercept(recorded.at(static_cast<std::size_t>(4 + k)));
+    // Percepts 0 and 1 answer (scene) and (init), 2 the handshake's (syn) (it names the uniform
+    // number); the connection's 2 cycles took 3 and 4.
+    const simspark::Percept expected = simspark::parsePercept(recorded.at(static_cast<std::size_t>(5 + k)));
     ASSERT_EQ(p.joint_angle_deg, expected.perception.joint_angle_deg) << "cycle " << k;
     ASSERT_EQ(p.gyro_deg_s.z, expected.perception.gyro_deg_s.z);
   }
@@ -88,13 +90,14 @@ TEST(SimsparkBackend, HandshakeLockStepCyclesAndPerception) {
   ASSERT_GE(log.size(), 3u);
   EXPECT_EQ(log[0], "agent: (scene rsg/agent/nao/nao_hetero.rsg 0)");
   EXPECT_EQ(log[1], "agent: (init (unum 1)(teamname SkillForge))(syn)");
+  EXPECT_EQ(log[2], "agent: (syn)");  // the cycle whose percept names the uniform number
   std::size_t syncs = 0, full_state_requests = 0, play_on = 0;
   for (const std::string& line : log) {
     if (line.rfind("agent: ", 0) == 0 && line.size() > 5 && line.compare(line.size() - 5, 5, "(syn)") == 0) ++syncs;
     if (line == "monitor: (reqfullstate)") ++full_state_requests;
     if (line == "monitor: (playMode PlayOn)") ++play_on;
   }
-  EXPECT_EQ(syncs, 1u + 2u + 60u);  // init, the connection's two cycles, the steps: one (syn) each
+  EXPECT_EQ(syncs, 1u + 1u + 2u + 60u);  // init, the handshake, the connection's two cycles, the steps
   EXPECT_EQ(play_on, 1u);
   EXPECT_GE(full_state_requests, 62u);  // one for every cycle, sent a cycle ahead
   EXPECT_NE(std::find(log.begin(), log.end(), "agent: " + simspark::effectorMessage(command) + "(syn)"), log.end());
@@ -162,12 +165,23 @@ TEST(SimsparkBackend, NoServerIsAOneLineErrorSayingWhere) {
   EXPECT_NE(r.err.find("is rcssserver3d running"), std::string::npos) << r.err;
 }
 
+// The three settings files a started server gets, with the lines SkillForge changes (the fake
+// server reads none of them; it is not installed with any).
+std::filesystem::path serverSettings(const std::filesystem::path& dir) {
+  const auto folder = dir / "settings";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "spark.rb") << "$agentSyncMode = false\n$serverMultiThreadedMode = true\n$monitorStep = 0.04\n";
+  std::ofstream(folder / "rcssserver3d.rb") << "$enableRealTimeMode = true\n";
+  std::ofstream(folder / "naosoccersim.rb") << "addSoccerVar('BeamNoiseXY',0.05)\naddSoccerVar('BeamNoiseAngle',10.0)\n";
+  return folder;
+}
+
 // A server of its own, started by the simulator: it crashes (or hangs) in the middle of the
 // experiment, is restarted, the experiment runs again, and no server is left behind.
 std::string startedServer(const std::filesystem::path& dir, const std::string& failure) {
-  return "simulator = { name = \"simspark\"; timeout = 1.0; serverCommand = \"" + std::string(kFakeSimsparkServer) +
-         " --captures " + kCaptures + " --log " + (dir / "server.log").string() + " " + failure + " --once " +
-         (dir / "failed-once").string() + "\"; };\n";
+  return "simulator = { name = \"simspark\"; timeout = 1.0; serverSettings = \"" + serverSettings(dir).string() +
+         "\"; serverCommand = \"" + std::string(kFakeSimsparkServer) + " --captures " + kCaptures + " --log " +
+         (dir / "server.log").string() + " " + failure + " --once " + (dir / "failed-once").string() + "\"; };\n";
 }
 
 int serversRunning(const std::filesystem::path& log) {
@@ -184,10 +198,17 @@ TEST_P(StartedServer, FailingMidExperimentIsRestartedAndTheExperimentRunAgain) {
       "name = \"stand\";\n" + startedServer(dir, GetParam() + " 30") +
       "behaviour = { file = \"" + std::string(kSourceDir) + "/behaviors/stand.xml\"; };\n"
       "experiment = { beamBall = [0.5, 0.0]; waitBefore = 1.0; waitAfter = 0.5; };\n");
-  const auto r = runSkillforge("run " + config + " --json");
+  const auto r = runSkillforge("run " + config + " --json --trace " + (dir / "trace.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto e = nlohmann::json::parse(r.out).at(0);
   EXPECT_TRUE(e["failure"].is_null() || e["failure"] == "") << e.dump();  // nothing lost: it ran again
+  // The user is told, with a copy of the failed server's log beside the trace.
+  const std::string marker = "(the server's log: " + dir.string() + "/simspark-server-";
+  const auto at = r.err.find(marker);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the experiment runs again"), std::string::npos) << r.err;
+  const std::string kept = r.err.substr(at + 19, r.err.find(')', at) - at - 19);
+  EXPECT_NE(readFile(kept).find("after 30 cycles"), std::string::npos) << kept;
   EXPECT_NEAR(e["ball_initial_position_m"]["x"].get<double>(), 0.5, 1e-6);
   EXPECT_TRUE(std::filesystem::exists(dir / "failed-once"));  // it did fail once
   const std::string log = readFile(dir / "server.log");
@@ -208,7 +229,54 @@ TEST(SimsparkBackend, AServerThatIsNotInstalledIsOneLineFromCheck) {
   const auto r = runSkillforge("check " + config);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("no-such-rcssserver3d is not installed (not on PATH)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no-such-rcssserver3d is not installed (not on PATH"), std::string::npos) << r.err;
+}
+
+// A run config whose simulator starts `command` (a stand-in for a server) with `extra` settings.
+std::string startingConfig(const std::filesystem::path& dir, const std::string& command, const std::string& extra) {
+  return writeConfig(dir, "run.cfg",
+      "name = \"stand\";\nsimulator = { name = \"simspark\"; serverCommand = \"" + command + "\"; " + extra + " };\n"
+      "behaviour = { file = \"" + std::string(kSourceDir) + "/behaviors/stand.xml\"; };\n");
+}
+
+TEST(SimsparkBackend, ASettingsFolderWithoutAFileIsOneLineFromCheckAndRun) {
+  const auto dir = testDir();
+  const auto settings = serverSettings(dir);
+  std::filesystem::remove(settings / "naosoccersim.rb");
+  const auto config = startingConfig(dir, kFakeSimsparkServer, "serverSettings = \"" + settings.string() + "\";");
+  for (const char* command : {"check ", "run "})
+    expectOneLineError(runSkillforge(command + config), 2, {"serverSettings '" + settings.string() + "' has no naosoccersim.rb"});
+}
+
+TEST(SimsparkBackend, ASettingsFileWithoutALineSkillForgeChangesIsOneLine) {
+  const auto dir = testDir();
+  const auto settings = serverSettings(dir);
+  std::ofstream(settings / "spark.rb") << "$serverMultiThreadedMode = true\n$monitorStep = 0.04\n";
+  const auto config = startingConfig(dir, kFakeSimsparkServer, "serverSettings = \"" + settings.string() + "\";");
+  expectOneLineError(runSkillforge("check " + config), 2, {(settings / "spark.rb").string() + " has no $agentSyncMode line"});
+}
+
+// A server that never listens: the run fails after startTimeout, in one line that keeps its log,
+// and nothing it started is left running.
+TEST(SimsparkBackend, AServerThatNeverAcceptsFailsInOneLineAndLeavesNothingRunning) {
+  const auto dir = testDir();
+  const auto script = dir / "silent-server";
+  std::ofstream(script) << "#!/bin/sh\necho listening soon\nexec sleep 61.4375\n";
+  std::filesystem::permissions(script, std::filesystem::perms::owner_all);
+  const auto config = startingConfig(dir, script.string(), "serverSettings = \"" + serverSettings(dir).string() + "\"; startTimeout = 1.0;");
+  const auto r = runSkillforge("run " + config + " --trace " + (dir / "trace.csv").string());
+  expectOneLineError(r, 1, {"cannot connect to 127.0.0.1:", "(the server's log: " + dir.string() + "/simspark-server-"});
+  const auto s = std::system("pgrep -f 'sleep 61.437[5]' > /dev/null");
+  EXPECT_FALSE(WIFEXITED(s) && WEXITSTATUS(s) == 0) << "the server was left running";
+}
+
+TEST(SimsparkBackend, AServerThatExitsAtOnceIsSaidAtOnce) {
+  const auto dir = testDir();
+  const auto config = startingConfig(dir, "false", "serverSettings = \"" + serverSettings(dir).string() + "\"; startTimeout = 60.0;");
+  const auto started = std::chrono::steady_clock::now();
+  const auto r = runSkillforge("run " + config);
+  expectOneLineError(r, 1, {"the server exited with status 1"});
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30)) << "it waited for startTimeout";
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ kernel::FidelityReport fidelityOf(Value simulator) {
   if (!simulator.find("name")) simulator.set("name", Value("simbody"));
   kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
   const kernel::SelectedPlugin selected = kernel::selectPlugin(registry, PluginKind::Simulator, simulator);
-  const auto sim = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1});
+  const auto sim = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});
   return kernel::measureFidelity(*sim, std::string(kSourceDir) + "/tests/data/simspark-captures");
 }
 

@@ -4,7 +4,7 @@
 
 #include "nao_model.hpp"
 
-namespace skillforge::simbody {
+namespace skillforge::nao {
 namespace {
 
 TEST(NaoModel, TotalMassIsSimSparksNao) { EXPECT_NEAR(naoTotalMass_kg(), 4.607, 0.01 * 4.607); }

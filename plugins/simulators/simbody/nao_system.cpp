@@ -46,6 +46,8 @@ NaoSystem::NaoSystem() : matter(system), forces(system) {
                                         Transform(hinge, anchor - toSimTK(body.centre_m))));
     joint_body[*body.joint] = bodies.back().getMobilizedBodyIndex();
   }
+  left_foot_ = bodyNamed("lfoot");
+  right_foot_ = bodyNamed("rfoot");
   ball = MobilizedBody::Free(matter.Ground(), Transform(),
                              Body::Rigid(MassProperties(kBallMass_kg, Vec3(0), UnitInertia::sphere(kBallRadius_m))),
                              Transform());
@@ -108,22 +110,13 @@ GroundTruth NaoSystem::groundTruth(const State& state) const {
   truth.torso_up = fromSimTK(X.R() * Vec3(0, 0, 1));
   truth.ball_position_m = fromSimTK(ball.getBodyOriginLocation(state));
   truth.ball_velocity_m_s = fromSimTK(ball.getBodyOriginVelocity(state));
+  truth.left_foot_m = fromSimTK(bodies[left_foot_].getBodyOriginLocation(state));
+  truth.right_foot_m = fromSimTK(bodies[right_foot_].getBodyOriginLocation(state));
   truth.fallen = truth.torso_up.z < 0.6 || truth.torso_position_m.z < 0.25;
   return truth;
 }
 
-std::vector<BodyModel> NaoSystem::bodyModels() const {
-  std::vector<BodyModel> models;
-  for (const NaoBody& body : naoBodies()) {
-    BodyModel model{std::string(body.name), {}};
-    if (body.shape == Shape::Box)
-      model.shapes.push_back({BodyShape::Kind::Box, {body.box_size_m.x, body.box_size_m.y, body.box_size_m.z}, {}});
-    else  // a sphere, or a link without one: drawn as a sphere of its inertia radius
-      model.shapes.push_back({BodyShape::Kind::Sphere, {body.sphere_radius_m, 0, 0}, {}});
-    models.push_back(std::move(model));
-  }
-  return models;
-}
+std::vector<BodyModel> NaoSystem::bodyModels() const { return naoBodyModels(); }
 
 std::vector<Pose> NaoSystem::bodyPoses(const State& state) const {
   std::vector<Pose> poses;

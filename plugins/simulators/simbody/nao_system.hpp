@@ -14,6 +14,10 @@
 #include "nao_model.hpp"
 
 namespace skillforge::simbody {
+using namespace skillforge::nao;  // the NAO as data, shared with the other simulators
+}
+
+namespace skillforge::simbody {
 
 inline constexpr double kGravity_m_s2 = 9.81;
 
@@ -59,6 +63,7 @@ class NaoSystem {
 
  private:
   SimTK::State default_state_;
+  std::size_t left_foot_ = 0, right_foot_ = 0;  // indices into bodies
 };
 
 inline SimTK::Vec3 toSimTK(const V3& v) { return {v.x, v.y, v.z}; }

@@ -38,6 +38,21 @@ class SimbodySimulator final : public Simulator {
     };
   }
 
+  // What the constructor would refuse, without building the model.
+  static void checkSettings(const Settings& s) {
+    const Value& mode = s.at("mode");
+    if (mode.asString() == "compliant") {
+      const Value& step = s.at("compliantStep");
+      const double per_cycle = kAgentCycle_s / step.asFloat();
+      if (std::abs(per_cycle - std::round(per_cycle)) > 1e-6)
+        throw InputError(step.where.describe() + ": 'compliantStep' = " + std::to_string(step.asFloat()) +
+                         " does not divide the 0.02 s agent cycle; use e.g. 0.001 or 0.0005");
+    } else if (mode.asString() != "fast") {
+      throw InputError(mode.where.describe() + ": 'mode' must be \"fast\" or \"compliant\", not \"" +
+                       mode.asString() + "\"");
+    }
+  }
+
   explicit SimbodySimulator(const SimulatorContext& context)
       : joint_noise_(context.settings.real("jointNoise")),
         gyro_noise_(context.settings.real("gyroNoise")),
@@ -53,18 +68,10 @@ class SimbodySimulator final : public Simulator {
     params.ground_slip = s.real("groundSlip");
     params.ground_softness = s.real("groundSoftness");
     params.ball_restitution = s.real("ballRestitution");
-    const Value& mode = s.at("mode");
-    if (mode.asString() == "compliant") {
-      const Value& step = s.at("compliantStep");
-      const double per_cycle = kAgentCycle_s / step.asFloat();
-      if (std::abs(per_cycle - std::round(per_cycle)) > 1e-6)
-        throw InputError(step.where.describe() + ": 'compliantStep' = " + std::to_string(step.asFloat()) +
-                         " does not divide the 0.02 s agent cycle; use e.g. 0.001 or 0.0005");
+    checkSettings(s);
+    if (s.text("mode") == "compliant") {
       params.compliant_contact = true;
-      params.compliant_step_s = step.asFloat();
-    } else if (mode.asString() != "fast") {
-      throw InputError(mode.where.describe() + ": 'mode' must be \"fast\" or \"compliant\", not \"" +
-                       mode.asString() + "\"");
+      params.compliant_step_s = s.real("compliantStep");
     }
     stepper_ = std::make_unique<VelocityStepper>(params);
     reset(context.seed);

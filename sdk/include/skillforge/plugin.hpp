@@ -16,10 +16,14 @@
 //   skillforge_plugin_compiler_tag   const char*(): SKILLFORGE_COMPILER_TAG
 //   skillforge_plugin_info           const PluginInfo*(): kind, name, version, description, schema
 //   skillforge_create_<kind>         the factory; never throws, reports through FactoryError
+//   skillforge_check_settings        int(const Settings&, FactoryError&): 1 when the class has a
+//                                    static checkSettings(settings) and it ran, 0 when it has none
 #pragma once
 
 #include <exception>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "skillforge/error.hpp"
 #include "skillforge/executor.hpp"
@@ -77,6 +81,25 @@ Interface* guardedCreate(Make make, FactoryError& error) noexcept {
   }
   return nullptr;
 }
+
+template <typename T, typename = void>
+struct HasCheckSettings : std::false_type {};
+template <typename T>
+struct HasCheckSettings<T, std::void_t<decltype(T::checkSettings(std::declval<const Settings&>()))>>
+    : std::true_type {};
+
+// 1 when T checked the settings (a failure is in `error`), 0 when T cannot check without being built.
+template <typename T>
+int guardedCheck(const Settings& settings, FactoryError& error) noexcept {
+  if constexpr (HasCheckSettings<T>::value) {
+    guardedCreate<T>([&]() -> T* { T::checkSettings(settings); return nullptr; }, error);
+    return 1;
+  } else {
+    (void)settings;
+    (void)error;
+    return 0;
+  }
+}
 }  // namespace detail
 
 }  // namespace skillforge
@@ -94,6 +117,10 @@ Interface* guardedCreate(Make make, FactoryError& error) noexcept {
                                                VERSION,     DESCRIPTION,                       \
                                                SKILLFORGE_SDK_VERSION_STRING, &schema};        \
     return &info;                                                                              \
+  }                                                                                            \
+  extern "C" SKILLFORGE_EXPORT int skillforge_check_settings(                                  \
+      const ::skillforge::Settings& settings, ::skillforge::FactoryError& error) noexcept {    \
+    return ::skillforge::detail::guardedCheck<CLASS>(settings, error);                         \
   }
 
 #define SKILLFORGE_PLUGIN_FACTORY(CLASS, INTERFACE, CONTEXT, SYMBOL)                           \

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "skillforge/settings.hpp"
 #include "skillforge/version.hpp"
@@ -13,8 +14,16 @@ namespace skillforge {
 struct SimulatorContext {
   const Settings& settings;
   std::uint64_t seed;  // the first experiment's noise seed (reset() gives each its own)
+  // A folder where the simulator may leave what a user needs to debug a failure (a crashed
+  // server's log), e.g. the run directory; empty: the working directory. Say where in the error.
+  std::string diagnostics_dir;
 };
 
+// A simulator plugin may also declare
+//   static void checkSettings(const Settings& settings);
+// which throws InputError for settings it cannot run with, without building a world (nor
+// starting a server). `skillforge check` and a job's start call it; a plugin without one is
+// checked by building an instance and dropping it.
 class SKILLFORGE_EXPORT Simulator {
  public:
   virtual ~Simulator() = default;

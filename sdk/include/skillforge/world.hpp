@@ -47,6 +47,7 @@ struct GroundTruth {
   Vec3 torso_up;                  // the torso's up axis in field coordinates (z < 0.6: fallen)
   Vec3 ball_position_m;
   Vec3 ball_velocity_m_s;
+  Vec3 left_foot_m, right_foot_m;  // each foot body's centre of mass
   bool fallen = false;            // torso up z < 0.6 or torso height < 0.25 m
 };
 

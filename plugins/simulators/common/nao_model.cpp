@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
-namespace skillforge::simbody {
+namespace skillforge::nao {
 namespace {
 
 constexpr double kHalfSqrt2 = 0.70710678118654752;
@@ -73,10 +74,30 @@ std::size_t bodyOfJoint(std::size_t joint) {
   throw std::logic_error("no NAO body for joint " + std::to_string(joint));
 }
 
+std::size_t bodyNamed(std::string_view name) {
+  const auto& bodies = naoBodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return i;
+  throw std::logic_error("no NAO body named " + std::string(name));
+}
+
+std::vector<BodyModel> naoBodyModels() {
+  std::vector<BodyModel> models;
+  for (const NaoBody& body : naoBodies()) {
+    BodyModel model{std::string(body.name), {}};
+    if (body.shape == Shape::Box)
+      model.shapes.push_back({BodyShape::Kind::Box, {body.box_size_m.x, body.box_size_m.y, body.box_size_m.z}, {}});
+    else
+      model.shapes.push_back({BodyShape::Kind::Sphere, {body.sphere_radius_m, 0, 0}, {}});
+    models.push_back(std::move(model));
+  }
+  return models;
+}
+
 double naoTotalMass_kg() {
   double total = 0;
   for (const auto& body : naoBodies()) total += body.mass_kg;
   return total;
 }
 
-}  // namespace skillforge::simbody
+}  // namespace skillforge::nao

@@ -1,5 +1,6 @@
 // SimSpark's NAO (robot type 0) as plain data: bodies, masses, joint anchors and axes, and the
-// shapes that touch the ground and the ball. Taken from SimSpark's rsg files and checked against
+// shapes that touch the ground and the ball, shared by the simulator plugins (the simspark one
+// draws the robot with it). Taken from SimSpark's rsg files and checked against
 // the body poses the official server reports (../shared/simspark-captures).
 //
 // Frame: the robot standing at the zero pose with every joint at 0, torso centre at the origin,
@@ -16,7 +17,7 @@
 #include <skillforge/joints.hpp>
 #include <skillforge/world.hpp>
 
-namespace skillforge::simbody {
+namespace skillforge::nao {
 
 struct V3 {
   double x = 0, y = 0, z = 0;
@@ -42,6 +43,11 @@ const std::vector<NaoBody>& naoBodies();
 
 // The index in naoBodies() of the body a joint moves.
 std::size_t bodyOfJoint(std::size_t joint);
+// The index in naoBodies() of SimSpark's body `name` ("lfoot"); throws std::logic_error if none.
+std::size_t bodyNamed(std::string_view name);
+// What a replay draws of each body: its shape (a shapeless link as a small sphere of its
+// inertia radius), in the order of naoBodies().
+std::vector<BodyModel> naoBodyModels();
 
 double naoTotalMass_kg();
 
@@ -49,4 +55,4 @@ double naoTotalMass_kg();
 // SDK's: skillforge/world.hpp, skillforge/joints.hpp).
 inline constexpr double kMotorTorqueLimit_Nm = 10.0;
 
-}  // namespace skillforge::simbody
+}  // namespace skillforge::nao
