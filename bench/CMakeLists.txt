@@ -52,3 +52,12 @@ else()
   target_sources(skillforge_bench_optimizers PRIVATE optimizers/no_nlopt.cpp)
   message(STATUS "SkillForge: bench/optimizers without NLopt (apt install libnlopt-cxx-dev)")
 endif()
+
+# The simspark backend on the official server (needs rcssserver3d installed to run).
+add_executable(skillforge_bench_simspark simspark_bench.cpp)
+target_link_libraries(skillforge_bench_simspark PRIVATE skillforge_kernel skillforge_simspark_protocol CLI11::CLI11)
+target_compile_definitions(skillforge_bench_simspark PRIVATE
+  SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKILLFORGE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTALL_DIR}")
+target_compile_options(skillforge_bench_simspark PRIVATE ${SKILLFORGE_WARNINGS})
+add_dependencies(skillforge_bench_simspark skillforge_simulator_simspark skillforge_skill_slot)

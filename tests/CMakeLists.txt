@@ -60,11 +60,11 @@ add_executable(skillforge_tests
   simulation/fidelity_test.cpp
   simspark/protocol_test.cpp
   simspark/simspark_backend_test.cpp
-  ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody/nao_model.cpp)
+  simspark/real_server_test.cpp)
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/skills/gait
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
-target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol GTest::gtest_main)
+target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol skillforge_nao_model GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_FAKE_SIMSPARK_SERVER="$<TARGET_FILE:fake_simspark_server>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -127,9 +127,3 @@ else()
   message(WARNING "SkillForge: the viewer's browser test is not registered: the viewer is not built")
 endif()
 
-# The simspark simulator against a real rcssserver3d when one is on PATH; reported as skipped
-# (with the reason) otherwise: rcssserver3d is not in Debian 12's archive.
-add_test(NAME simspark.real_rcssserver3d
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simspark/real_server_test.sh $<TARGET_FILE:skillforge>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/real_simspark)
-set_tests_properties(simspark.real_rcssserver3d PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -208,6 +208,40 @@ TEST(SimSparkProtocol, MonitorFullStatesGiveTheBallAndTheTorsoAsTheServerHadThem
   EXPECT_THROW(parseMonitorMessage("((time 0))(XYZ 0 1)(())"), ProtocolError);
 }
 
+// Every body of the robot, in the server's order, as a pose in SkillForge's body frame: at the
+// capture's start the robot stands at (-3, 0) facing +x with every joint at 0, so every body's
+// orientation is the identity, and each sits where SimSpark's NAO has it.
+TEST(SimSparkProtocol, AFullStateGivesAllTwentyThreeBodies) {
+  const MonitorState first = parseMonitorMessage(transcript("monitor_stream.txt").at(0).payload);
+  const MonitorRobot& robot = first.robots.at(0);
+  ASSERT_EQ(robot.bodies.size(), kNaoBodyCount);
+  const auto at = [&](const char* name) {
+    for (std::size_t i = 0; i < kNaoBodyCount; ++i)
+      if (std::string_view(kNaoBodyOrder[i]) == name) return bodyPose(robot.bodies[i]);
+    throw std::logic_error(name);
+  };
+  for (std::size_t i = 0; i < kNaoBodyCount; ++i) {
+    const Pose p = bodyPose(robot.bodies[i]);
+    EXPECT_NEAR(std::abs(p.qw), 1.0, 1e-4) << kNaoBodyOrder[i];
+    EXPECT_NEAR(std::hypot(p.qx, p.qy, p.qz), 0.0, 1e-2) << kNaoBodyOrder[i];
+  }
+  const Pose torso = at("torso"), head = at("head"), lfoot = at("lfoot"), rfoot = at("rfoot");
+  EXPECT_NEAR(head.position_m.z - torso.position_m.z, 0.155, 2e-3);  // neck 0.09 + head 0.065
+  EXPECT_NEAR(lfoot.position_m.y - torso.position_m.y, 0.055, 2e-3);  // the left foot on the left
+  EXPECT_NEAR(rfoot.position_m.y - torso.position_m.y, -0.055, 2e-3);
+  EXPECT_NEAR(lfoot.position_m.z - torso.position_m.z, -0.375, 3e-3);
+  EXPECT_NEAR(at("lshoulder").position_m.y - torso.position_m.y, 0.098, 2e-3);
+}
+
+// A scene node with a broken transform is an error, not a pose.
+TEST(SimSparkProtocol, AFullStateWithABrokenTransformSaysSo) {
+  std::string message = transcript("monitor_stream.txt").at(0).payload;
+  const std::size_t ball = message.find("models/soccerball.obj");
+  const std::size_t slt = message.rfind("(SLT", ball);
+  message.insert(message.find(')', slt), " 7");
+  EXPECT_THROW(parseMonitorMessage(message), ProtocolError);
+}
+
 TEST(SimSparkProtocol, NumbersAreWrittenShortAndReadBackExactly) {
   EXPECT_EQ(protocolNumber(0.0), "0");
   EXPECT_EQ(protocolNumber(-0.0), "0");

@@ -155,6 +155,8 @@ int main(int argc, char** argv) {
     }
     if ((die_after >= 0 && cycles >= die_after) || (hang_after >= 0 && cycles >= hang_after)) {
       if (!once.empty()) std::ofstream(once) << "failed\n";
+      std::cerr << "fake_simspark_server: " << (die_after >= 0 ? "dying" : "hanging") << " after " << cycles
+                << " cycles" << std::endl;  // on its output, as a server's last words are
       if (die_after >= 0) {
         log << "dying after " << cycles << " cycles" << std::endl;
         std::_Exit(3);  // as a crash does: no goodbye
@@ -175,7 +177,10 @@ int main(int argc, char** argv) {
     if (mon.fd >= 0) fds.push_back({mon.fd, POLLIN, 0});
     if (::poll(fds.data(), fds.size(), -1) < 0) continue;
     if (fds[0].revents & POLLIN) agent.fd = ::accept(agent_listener, nullptr, nullptr);
-    if (fds[1].revents & POLLIN) mon.fd = ::accept(monitor_listener, nullptr, nullptr);
+    if (fds[1].revents & POLLIN) {
+      mon.fd = ::accept(monitor_listener, nullptr, nullptr);
+      sendFrame(mon.fd, fullState());  // as the server does when it accepts a monitor
+    }
     for (std::size_t i = 2; i < fds.size(); ++i) {
       if (!(fds[i].revents & (POLLIN | POLLHUP))) continue;
       Client& client = fds[i].fd == agent.fd ? agent : mon;

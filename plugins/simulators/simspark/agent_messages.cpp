@@ -49,7 +49,8 @@ Percept parsePercept(std::string_view message) {
       has_time = true;
     } else if (head == "GS") {
       if (const SExp* t = e.find("t")) p.game_time_s = t->number(1, "the game time");
-      if (const SExp* pm = e.find("pm"); pm && pm->items.size() > 1 && !pm->items[1].is_list) p.play_mode = pm->items[1].atom;
+      if (const SExp* pm = e.find("pm"); pm && pm->items.size() > 1 && !pm->items[1].is_list) p.play_mode = std::string(pm->items[1].atom);
+      if (const SExp* unum = e.find("unum")) p.uniform_number = static_cast<int>(unum->number(1, "the uniform number"));
     } else if (head == "GYR") {
       p.perception.gyro_deg_s = vec3(member(e, "rt"), "a rate");
       p.has_gyro = true;

@@ -17,6 +17,7 @@ struct Percept {
   double server_time_s = 0;  // (time (now ...))
   double game_time_s = 0;    // (GS (t ...))
   std::string play_mode;     // (GS (pm ...)), e.g. "BeforeKickOff", "PlayOn"
+  int uniform_number = 0;    // (GS (unum ...)): only in the one percept that follows the init's cycle
   Perception perception;     // time_s = server_time_s
   std::array<bool, kJointCount> has_joint{};
   bool has_gyro = false, has_accel = false;

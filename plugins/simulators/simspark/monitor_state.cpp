@@ -1,5 +1,6 @@
 #include "monitor_state.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -10,76 +11,151 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool isNode(const SExp& e) { return e.head() == "nd"; }
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; }
 
-std::optional<Slt> sltOf(const SExp& node) {
-  const SExp* slt = node.find("SLT");
-  if (!slt) return std::nullopt;
-  if (slt->items.size() != 17) throw ProtocolError("(SLT ...) with " + std::to_string(slt->items.size() - 1) + " numbers, not 16");
+// A full state is 10 KB every cycle, mostly scene nodes nobody needs (lights, field, goals,
+// flags). So the scene is scanned as text, its lists found by their parentheses, and only the
+// numbers wanted are read; the environment, small, is parsed as S-expressions (sexp.hpp).
+
+// The end of the list that opens at text[begin] (one past its ')').
+std::size_t listEnd(std::string_view text, std::size_t begin) {
+  int depth = 0;
+  for (std::size_t at = begin; at < text.size(); ++at) {
+    const char c = text[at];
+    if (c == '(') ++depth;
+    else if (c == ')' && --depth == 0) return at + 1;
+  }
+  throw ProtocolError("malformed S-expression: '(' at byte " + std::to_string(begin) + " is never closed");
+}
+
+// The lists in `text`, in order; atoms between them are skipped (a node's "nd TRF").
+std::vector<std::string_view> listsIn(std::string_view text) {
+  std::vector<std::string_view> lists;
+  for (std::size_t at = 0; at < text.size();) {
+    if (text[at] != '(') {
+      if (text[at] == ')') throw ProtocolError("malformed S-expression: unexpected ')' at byte " + std::to_string(at));
+      ++at;
+      continue;
+    }
+    const std::size_t end = listEnd(text, at);
+    lists.push_back(text.substr(at, end - at));
+    at = end;
+  }
+  return lists;
+}
+
+// What is inside a list's parentheses.
+std::string_view inside(std::string_view list) { return list.substr(1, list.size() - 2); }
+
+// The first (SLT m0 ... m15) in `text`: a node's own transform comes before its children's.
+std::optional<Slt> firstSlt(std::string_view text) {
+  const std::size_t at = text.find("(SLT");
+  if (at == std::string_view::npos) return std::nullopt;
+  const std::string_view slt = inside(text.substr(at, listEnd(text, at) - at)).substr(3);
   Slt m{};
-  for (std::size_t i = 0; i < 16; ++i) m[i] = slt->number(i + 1, "a matrix entry");
+  std::size_t n = 0, i = 0;
+  while (i < slt.size()) {
+    if (isBlank(slt[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < slt.size() && !isBlank(slt[j])) ++j;
+    double v = 0;
+    const auto [end, error] = std::from_chars(slt.data() + i, slt.data() + j, v);
+    if (error != std::errc() || end != slt.data() + j || !std::isfinite(v))
+      throw ProtocolError("(SLT ...): '" + std::string(slt.substr(i, j - i)) + "' is not a number");
+    if (n == 16) throw ProtocolError("(SLT ...) with more than 16 numbers");
+    m[n++] = v;
+    i = j;
+  }
+  if (n != 16) throw ProtocolError("(SLT ...) with " + std::to_string(n) + " numbers, not 16");
   return m;
 }
 
-// The first mesh in a node's subtree that loads a file whose name contains `model`, or null.
-const SExp* meshLoading(const SExp& node, std::string_view model) {
-  if (const SExp* load = node.find("load"); load && load->items.size() > 1 && !load->items[1].is_list &&
-                                            load->items[1].atom.find(model) != std::string::npos)
-    return &node;
-  for (const SExp& child : node.items)
-    if (isNode(child))
-      if (const SExp* found = meshLoading(child, model)) return found;
-  return nullptr;
-}
+bool isNode(std::string_view list) { return list.size() > 3 && list.compare(0, 3, "(nd") == 0 && (list[3] == ')' || isBlank(list[3]) || list[3] == '('); }
 
-// "(resetMaterials matNum1 matLeft matType0 naowhite)": which robot a torso mesh belongs to.
-void identify(const SExp& mesh, MonitorRobot& robot) {
-  const SExp* materials = mesh.find("resetMaterials");
-  if (!materials) return;
-  for (const SExp& m : materials->items) {
-    if (m.is_list) continue;
-    if (m.atom.rfind("matNum", 0) == 0) robot.uniform_number = std::atoi(m.atom.c_str() + 6);
-    if (m.atom == "matLeft") robot.team = "Left";
-    if (m.atom == "matRight") robot.team = "Right";
+// "(resetMaterials matNum1 matLeft matType0 naowhite)" on a robot's body mesh: which robot it is.
+void identify(std::string_view group, MonitorRobot& robot) {
+  const std::size_t mesh = group.find("models/naobody");
+  const std::size_t at = group.find("(resetMaterials", mesh);
+  if (at == std::string_view::npos) return;
+  const std::string_view materials = inside(group.substr(at, listEnd(group, at) - at));
+  for (std::size_t i = 0; i < materials.size();) {
+    if (isBlank(materials[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < materials.size() && !isBlank(materials[j])) ++j;
+    const std::string_view m = materials.substr(i, j - i);
+    if (m.rfind("matNum", 0) == 0) robot.uniform_number = std::atoi(std::string(m.substr(6)).c_str());
+    if (m == "matLeft") robot.team = "Left";
+    if (m == "matRight") robot.team = "Right";
+    i = j;
   }
 }
 
 }  // namespace
 
+// The message's three lists: the environment, the header and the scene, which is the rest of the
+// message (not scanned for its end here: that is most of the message).
+std::vector<std::string_view> topLevel(std::string_view message) {
+  std::vector<std::string_view> top;
+  std::size_t at = 0;
+  for (int k = 0; k < 2 && at < message.size(); ++k) {
+    while (at < message.size() && isBlank(message[at])) ++at;
+    if (at >= message.size() || message[at] != '(') break;
+    const std::size_t end = listEnd(message, at);
+    top.push_back(message.substr(at, end - at));
+    at = end;
+  }
+  while (at < message.size() && isBlank(message[at])) ++at;
+  std::size_t last = message.size();
+  while (last > at && isBlank(message[last - 1])) --last;
+  if (at < last) {
+    if (message[at] != '(' || message[last - 1] != ')')
+      throw ProtocolError("malformed S-expression at byte " + std::to_string(at) + ": text outside parentheses");
+    top.push_back(message.substr(at, last - at));
+  }
+  return top;
+}
+
 MonitorState parseMonitorMessage(std::string_view message) {
-  const std::vector<SExp> parts = parseMessage(message);
-  if (parts.size() != 3 || !parts[1].is_list || (parts[1].head() != "RSG" && parts[1].head() != "RDS"))
+  std::vector<std::string_view> top = topLevel(message);
+  if (top.size() != 3 || (top[1].substr(0, 4) != "(RSG" && top[1].substr(0, 4) != "(RDS"))
     throw ProtocolError("a monitor message is (environment)(RSG 0 1)|(RDS 0 1)(scene): got " +
-                        std::to_string(parts.size()) + " expressions");
+                        std::to_string(top.size()) + " expressions");
   MonitorState state;
-  state.full = parts[1].head() == "RSG";
-  for (const SExp& p : parts[0].items) {
+  state.full = top[1].substr(0, 4) == "(RSG";
+  const std::vector<SExp> environment = parseMessage(top[0]);
+  for (const SExp& p : environment.front().items) {
     const std::string_view name = p.head();
     if (name == "time") state.game_time_s = p.number(1, "the game time");
     else if (name == "play_mode") state.play_mode_index = static_cast<int>(p.number(1, "the play mode"));
     else if (name == "play_modes")
-      for (std::size_t i = 1; i < p.items.size(); ++i) state.play_modes.push_back(p.items[i].atom);
+      for (std::size_t i = 1; i < p.items.size(); ++i) state.play_modes.emplace_back(p.items[i].atom);
   }
   if (!state.full) return state;
-  for (const SExp& node : parts[2].items) {
+  for (const std::string_view node : listsIn(inside(top[2]))) {
     if (!isNode(node)) continue;
-    if (meshLoading(node, "models/soccerball.obj")) {
-      if (const auto m = sltOf(node)) state.ball_m = Vec3{(*m)[12], (*m)[13], (*m)[14]};
+    if (node.find("models/soccerball.obj") != std::string_view::npos) {
+      if (const auto m = firstSlt(node)) state.ball_m = Vec3{(*m)[12], (*m)[13], (*m)[14]};
       continue;
     }
-    const SExp* body = meshLoading(node, "models/naobody");
-    if (!body) continue;
-    // A robot's group: its first child TRF is the torso (the AgentAspect).
-    for (const SExp& child : node.items) {
+    if (node.find("models/naobody") == std::string_view::npos) continue;
+    // A robot's group: its child nodes are its bodies, the first one the torso (the AgentAspect).
+    MonitorRobot robot;
+    for (const std::string_view child : listsIn(inside(node))) {
       if (!isNode(child)) continue;
-      const auto torso = sltOf(child);
-      if (!torso) throw ProtocolError("a robot's first body has no (SLT ...)");
-      MonitorRobot robot;
-      robot.torso = *torso;
-      identify(*body, robot);
-      state.robots.push_back(std::move(robot));
-      break;
+      const auto transform = firstSlt(child);
+      if (!transform) throw ProtocolError("a robot's body " + std::to_string(robot.bodies.size()) + " has no (SLT ...)");
+      robot.bodies.push_back(*transform);
     }
+    if (robot.bodies.empty()) throw ProtocolError("a robot's group has no bodies");
+    robot.torso = robot.bodies.front();
+    identify(node, robot);
+    state.robots.push_back(std::move(robot));
   }
   return state;
 }
@@ -89,6 +165,35 @@ TorsoPose torsoPose(const Slt& m) {
   pose.position_m = {m[12], m[13], m[14]};
   pose.heading_deg = std::atan2(m[5], m[4]) * 180 / kPi;  // local +y, the robot's forward
   pose.up = {m[8], m[9], m[10]};
+  return pose;
+}
+
+Pose bodyPose(const Slt& m) {
+  // SkillForge's body axes in SimSpark's body frame: forward = +y, left = -x, up = +z. So the
+  // rotation is R = [m1 | -m0 | m2] in columns (m0..m2: SimSpark's local x, y, z axes).
+  const double r00 = m[4], r10 = m[5], r20 = m[6];     // x: SimSpark's y axis
+  const double r01 = -m[0], r11 = -m[1], r21 = -m[2];  // y: minus SimSpark's x axis
+  const double r02 = m[8], r12 = m[9], r22 = m[10];    // z
+  Pose pose;
+  pose.position_m = {m[12], m[13], m[14]};
+  // A rotation matrix to a unit quaternion, from its largest diagonal term (stable everywhere).
+  const double trace = r00 + r11 + r22;
+  double w, x, y, z;
+  if (trace > 0) {
+    const double s = std::sqrt(trace + 1) * 2;
+    w = s / 4, x = (r21 - r12) / s, y = (r02 - r20) / s, z = (r10 - r01) / s;
+  } else if (r00 > r11 && r00 > r22) {
+    const double s = std::sqrt(1 + r00 - r11 - r22) * 2;
+    w = (r21 - r12) / s, x = s / 4, y = (r01 + r10) / s, z = (r02 + r20) / s;
+  } else if (r11 > r22) {
+    const double s = std::sqrt(1 + r11 - r00 - r22) * 2;
+    w = (r02 - r20) / s, x = (r01 + r10) / s, y = s / 4, z = (r12 + r21) / s;
+  } else {
+    const double s = std::sqrt(1 + r22 - r00 - r11) * 2;
+    w = (r10 - r01) / s, x = (r02 + r20) / s, y = (r12 + r21) / s, z = s / 4;
+  }
+  const double norm = std::sqrt(w * w + x * x + y * y + z * z);
+  pose.qw = w / norm, pose.qx = x / norm, pose.qy = y / norm, pose.qz = z / norm;
   return pose;
 }
 

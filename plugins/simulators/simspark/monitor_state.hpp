@@ -22,7 +22,17 @@ struct MonitorRobot {
   int uniform_number = 0;
   std::string team;  // "Left" or "Right"
   Slt torso{};       // the AgentAspect, at the torso box centre; local +y is the robot's forward
+  // Every rigid body's transform, in the server's order (kNaoBodyOrder for a NAO): [0] is the torso.
+  std::vector<Slt> bodies;
 };
+
+// The order of a NAO's 23 bodies in the monitor's scene graph (monitor_format.md): the monitor
+// sends no names, so this order is their only label.
+inline constexpr const char* kNaoBodyOrder[] = {
+    "torso",    "neck",      "head",   "rshoulder", "rupperarm", "relbow", "rlowerarm", "lshoulder",
+    "lupperarm", "lelbow",   "llowerarm", "rhip1",  "rhip2",     "rthigh", "rshank",    "rankle",
+    "rfoot",    "lhip1",     "lhip2",  "lthigh",    "lshank",    "lankle", "lfoot"};
+inline constexpr std::size_t kNaoBodyCount = sizeof(kNaoBodyOrder) / sizeof(kNaoBodyOrder[0]);
 
 struct MonitorState {
   bool full = false;  // (RSG 0 1); false for (RDS 0 1)
@@ -43,5 +53,9 @@ struct TorsoPose {
   Vec3 up;
 };
 TorsoPose torsoPose(const Slt& torso);
+
+// A body's transform as a pose in SkillForge's body frame (x forward, y left, z up at the zero
+// pose; SimSpark's body frames have x right, y forward): position, unit quaternion.
+Pose bodyPose(const Slt& body);
 
 }  // namespace skillforge::simspark

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -19,67 +20,30 @@
 extern char** environ;  // the parent's environment, copied for the server
 
 namespace skillforge::simspark {
-namespace {
-
 namespace fs = std::filesystem;
 
-std::string onPath(const std::string& program) {
-  if (program.find('/') != std::string::npos) return fs::exists(program) ? program : "";
-  const char* path = std::getenv("PATH");
-  std::stringstream folders(path ? path : "");
-  for (std::string folder; std::getline(folders, folder, ':');) {
-    const fs::path candidate = fs::path(folder.empty() ? "." : folder) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
-
-}  // namespace
-
-ServerProcess::ServerProcess(const std::string& command, fs::path settings_dir) : settings_dir_(std::move(settings_dir)) {
-  std::stringstream words(command);
-  for (std::string word; words >> word;) argv_.push_back(word);
-  if (argv_.empty()) throw InputError("simspark: serverCommand is empty");
-  const std::string program = onPath(argv_[0]);
-  if (program.empty())
-    throw InputError("simspark: " + argv_[0] + " is not installed (not on PATH): install rcssserver3d, give its path in "
-                     "serverCommand, or connect to a running server with server = \"connect\"");
-  argv_[0] = program;
-  if (!settings_dir_.empty() && !fs::is_directory(settings_dir_))
-    throw InputError("simspark: serverSettings '" + settings_dir_.string() + "' is not a folder");
-  start();
-}
-
-ServerProcess::~ServerProcess() {
-  stop();
-  std::error_code ec;
-  fs::remove_all(home_, ec);
-}
-
-void ServerProcess::restart() {
-  stop();
-  start();
-}
-
-double ServerProcess::ageSeconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-}
-
-void ServerProcess::start() {
-  if (home_.empty()) {
-    std::string pattern = (fs::temp_directory_path() / "skillforge-simspark-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw RuntimeError("simspark: no private HOME: " + std::string(std::strerror(errno)));
-    home_ = pattern;
-    if (!settings_dir_.empty()) fs::copy(settings_dir_, home_ / ".simspark", fs::copy_options::recursive);
+ServerProcess::ServerProcess(const ServerInstallation& server, const std::string& command, const fs::path& settings_dir) {
+  std::string pattern = (fs::temp_directory_path() / "skillforge-simspark-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw RuntimeError("simspark: no private HOME: " + std::string(std::strerror(errno)));
+  home_ = pattern;
+  try {
+    writeServerSettings(server, settings_dir, home_ / ".simspark");
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(home_, ec);  // nothing half-made is left
+    throw;
   }
   agent_port_ = freeLoopbackPort();
   do monitor_port_ = freeLoopbackPort();
   while (monitor_port_ == agent_port_);
-  std::vector<std::string> args = argv_;
+  std::vector<std::string> args;
+  std::stringstream words(command);
+  for (std::string word; words >> word;) args.push_back(word);
+  args.at(0) = server.program.string();
   for (const std::string& a : {std::string("--agent-port"), std::to_string(agent_port_), std::string("--server-port"),
                                std::to_string(monitor_port_)})
     args.push_back(a);
-  // Everything the child needs is made before fork(): a worker thread may hold the allocator's
+  // Everything the child needs is made before fork(): another thread may hold the allocator's
   // lock at that moment, so the child only calls async-signal-safe functions until execve.
   std::vector<char*> c_args;
   for (std::string& a : args) c_args.push_back(a.data());
@@ -93,9 +57,14 @@ void ServerProcess::start() {
   const std::string home = home_.string(), log_file = (home_ / "server.log").string();
   const pid_t parent = ::getpid();
   pid_ = ::fork();
-  if (pid_ < 0) throw RuntimeError("simspark: cannot start " + argv_[0] + ": " + std::strerror(errno));
+  if (pid_ < 0) {
+    const std::string why = std::strerror(errno);
+    std::error_code ec;
+    fs::remove_all(home_, ec);
+    throw RuntimeError("simspark: cannot start " + args[0] + ": " + why);
+  }
   if (pid_ == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive SkillForge, even when it is killed
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the thread that started it, nor SkillForge
     if (::getppid() != parent) ::_exit(1);
     ::setpgid(0, 0);  // a Ctrl-C for SkillForge is not the server's: SkillForge stops it
     if (::chdir(home.c_str()) != 0) ::_exit(126);
@@ -110,19 +79,39 @@ void ServerProcess::start() {
   started_ = std::chrono::steady_clock::now();
 }
 
-void ServerProcess::stop() {
-  if (pid_ <= 0) return;
-  ::kill(pid_, SIGINT);
-  for (int k = 0; k < 40; ++k) {  // 2 s to shut down cleanly
-    if (::waitpid(pid_, nullptr, WNOHANG) == pid_) {
-      pid_ = -1;
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+ServerProcess::~ServerProcess() {
+  if (pid_ > 0) {
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
   }
-  ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, nullptr, 0);
+  std::error_code ec;
+  fs::remove_all(home_, ec);
+}
+
+double ServerProcess::ageSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+void ServerProcess::checkRunning() {
+  if (pid_ <= 0) throw RuntimeError("simspark: the server is not running");
+  int status = 0;
+  if (::waitpid(pid_, &status, WNOHANG) != pid_) return;
   pid_ = -1;
+  std::string how = WIFEXITED(status)     ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                    : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                          : "stopped";
+  throw RuntimeError("simspark: the server " + how);
+}
+
+fs::path ServerProcess::keepLog(const fs::path& dir) const {
+  static std::atomic<int> kept{0};  // several logs of one run each get a name of their own
+  const fs::path folder = dir.empty() ? fs::current_path() : dir;
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  const fs::path copy = folder / ("simspark-server-" + std::to_string(::getpid()) + "-" + std::to_string(++kept) + ".log");
+  fs::copy_file(home_ / "server.log", copy, fs::copy_options::overwrite_existing, ec);
+  if (ec) return home_ / "server.log";  // not copied: the original, while it lasts
+  return copy;
 }
 
 }  // namespace skillforge::simspark

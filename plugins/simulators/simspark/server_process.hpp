@@ -1,7 +1,8 @@
 // One simulation server that a simspark simulator owns: rcssserver3d (or a compatible command)
-// started on two free ports with a private HOME, probed by connecting (not by sleeping), and
-// stopped with SIGINT, then SIGKILL. It dies with its parent even when the parent is killed, so
-// no server is ever left behind.
+// started on two free ports with a private HOME that holds its sync-mode settings, and killed
+// (SIGKILL: nothing of it needs saving, and a sync-mode server whose agent has gone may ignore
+// SIGINT) when it is no longer needed. It dies with the thread that started it even when
+// SkillForge is killed, so no server is ever left behind (server_launcher.hpp).
 #pragma once
 
 #include <chrono>
@@ -10,31 +11,31 @@
 #include <sys/types.h>
 #include <vector>
 
+#include "server_installation.hpp"
+
 namespace skillforge::simspark {
 
 class ServerProcess {
  public:
-  // `command` is the server's command line (its first word found on PATH); --agent-port and
-  // --server-port are appended. The files of `settings_dir` (may be empty) are copied into the
-  // private HOME's .simspark folder, where rcssserver3d looks first. Throws InputError when the
-  // command is not installed.
-  ServerProcess(const std::string& command, std::filesystem::path settings_dir);
+  // `command` is the server's command line (its first word is `server.program`); --agent-port
+  // and --server-port are appended. The private HOME's .simspark gets the settings
+  // (server_installation.hpp) from `settings_dir`, or the installed ones when it is empty.
+  ServerProcess(const ServerInstallation& server, const std::string& command, const std::filesystem::path& settings_dir);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
 
-  void restart();
   int agentPort() const { return agent_port_; }
   int monitorPort() const { return monitor_port_; }
   double ageSeconds() const;
-  std::filesystem::path logFile() const { return home_ / "server.log"; }
+  // Throws RuntimeError (naming how it ended) when the server process is no longer running.
+  void checkRunning();
+  // Copies the server's log so far into `dir` (empty: the working directory) and returns the
+  // copy's path; the private HOME, with the original, goes when the server does.
+  std::filesystem::path keepLog(const std::filesystem::path& dir) const;
 
  private:
-  void start();
-  void stop();
-
-  std::vector<std::string> argv_;
-  std::filesystem::path settings_dir_, home_;
+  std::filesystem::path home_;
   int agent_port_ = 0, monitor_port_ = 0;
   pid_t pid_ = -1;
   std::chrono::steady_clock::time_point started_;

@@ -1,6 +1,8 @@
 #include "sexp.hpp"
 
-#include <cerrno>
+#include <algorithm>
+#include <charconv>
+#include <iterator>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -26,8 +28,10 @@ class Parser {
   }
 
  private:
+  // A list's items are gathered on one stack shared by all levels, then moved into a vector of
+  // exactly their number: one allocation per list, none to grow it.
   SExp list() {
-    const std::size_t start = at_;
+    const std::size_t start = at_, first = stack_.size();
     ++at_;  // '('
     SExp e;
     e.is_list = true;
@@ -37,17 +41,21 @@ class Parser {
       const char c = text_[at_];
       if (c == ')') {
         ++at_;
+        e.items.reserve(stack_.size() - first);
+        std::move(stack_.begin() + static_cast<std::ptrdiff_t>(first), stack_.end(), std::back_inserter(e.items));
+        stack_.resize(first);
         return e;
       }
       if (c == '(') {
-        e.items.push_back(list());
+        SExp child = list();
+        stack_.push_back(std::move(child));
         continue;
       }
       const std::size_t begin = at_;
       while (at_ < text_.size() && !isSpace(text_[at_]) && text_[at_] != '(' && text_[at_] != ')') ++at_;
       SExp atom;
-      atom.atom = std::string(text_.substr(begin, at_ - begin));
-      e.items.push_back(std::move(atom));
+      atom.atom = text_.substr(begin, at_ - begin);
+      stack_.push_back(std::move(atom));
     }
   }
 
@@ -60,6 +68,7 @@ class Parser {
 
   std::string_view text_;
   std::size_t at_ = 0;
+  std::vector<SExp> stack_;
 };
 
 }  // namespace
@@ -78,12 +87,12 @@ const SExp* SExp::find(std::string_view name) const {
 double SExp::number(std::size_t i, std::string_view what) const {
   if (!is_list || i >= items.size() || items[i].is_list)
     throw ProtocolError("(" + std::string(head()) + " ...) lacks " + std::string(what));
-  const std::string& text = items[i].atom;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw ProtocolError("(" + std::string(head()) + " ...): " + std::string(what) + " '" + text + "' is not a number");
+  const std::string_view text = items[i].atom;
+  double v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    throw ProtocolError("(" + std::string(head()) + " ...): " + std::string(what) + " '" + std::string(text) +
+                        "' is not a number");
   return v;
 }
 

@@ -15,8 +15,10 @@ struct ProtocolError : RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
+// Atoms are views into the parsed message's text, which must outlive the expressions (a full
+// state is 10 KB of them, every cycle: copying each atom was a third of the backend's time).
 struct SExp {
-  std::string atom;           // set for an atom
+  std::string_view atom;      // set for an atom
   std::vector<SExp> items;    // set for a list
   bool is_list = false;
 
@@ -28,7 +30,8 @@ struct SExp {
   double number(std::size_t i, std::string_view what) const;
 };
 
-// Parses a whole message. Throws ProtocolError for unbalanced parentheses or stray text.
+// Parses a whole message. Throws ProtocolError for unbalanced parentheses or stray text. The
+// expressions refer to `text`: keep it while they are used.
 std::vector<SExp> parseMessage(std::string_view text);
 
 }  // namespace skillforge::simspark

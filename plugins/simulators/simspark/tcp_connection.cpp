@@ -1,6 +1,8 @@
 #include "tcp_connection.hpp"
 
 #include <arpa/inet.h>
+#include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -31,7 +33,8 @@ int freeLoopbackPort() {
   return ntohs(a.sin_port);
 }
 
-TcpConnection::TcpConnection(const std::string& host, int port, double connect_timeout_s, double timeout_s)
+TcpConnection::TcpConnection(const std::string& host, int port, double connect_timeout_s, double timeout_s,
+                             const std::function<void()>& between_attempts)
     : timeout_s_(timeout_s), where_(host + ":" + std::to_string(port)) {
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -50,7 +53,8 @@ TcpConnection::TcpConnection(const std::string& host, int port, double connect_t
     if (std::chrono::steady_clock::now() > deadline)
       throw RuntimeError("simspark: cannot connect to " + where_ + " (" + std::strerror(error) +
                          "): is rcssserver3d running there?");
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (between_attempts) between_attempts();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const int one = 1;
   ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // one small message per cycle
@@ -72,31 +76,22 @@ void TcpConnection::send(std::string_view payload) {
 }
 
 std::string TcpConnection::receive() {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s_);
-  char buffer[65536];
-  while (true) {
-    if (auto message = decoder_.next()) return *message;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0)
-      throw RuntimeError("simspark: the server at " + where_ + " said nothing for " + std::to_string(timeout_s_) +
-                         " s: it hangs");
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw RuntimeError("simspark: the server at " + where_ + " closed the connection");
-    decoder_.feed(buffer, static_cast<std::size_t>(n));
-  }
+  if (auto message = receiveWithin(timeout_s_)) return *message;
+  throw RuntimeError("simspark: the server at " + where_ + " said nothing for " + std::to_string(timeout_s_) +
+                     " s: it hangs");
 }
 
-std::optional<std::string> TcpConnection::receiveIfReady() {
+std::optional<std::string> TcpConnection::receiveWithin(double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   char buffer[65536];
   while (true) {
     if (auto message = decoder_.next()) return message;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{fd_, POLLIN, 0};
-    if (::poll(&p, 1, 0) <= 0) return std::nullopt;
+    const int ready = ::poll(&p, 1, static_cast<int>(std::max<std::int64_t>(0, left.count())));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0 && left.count() <= 0) return std::nullopt;
+    if (ready <= 0) continue;
     const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw RuntimeError("simspark: the server at " + where_ + " closed the connection");

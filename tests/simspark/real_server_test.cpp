@@ -1,0 +1,192 @@
+// The simspark simulator on the official server, rcssserver3d, where one is installed (on PATH,
+// in /usr/local/bin or /opt/rcssserver3d/bin: ../shared/rcssserver3d/install.sh puts one there,
+// and .ci/run runs it). Without one every test here is skipped, saying why.
+//
+// Each test starts the server through a wrapper, bin/rcssserver3d in its own folder, which logs
+// every start with the server's pid and then becomes the server (exec): so a test can count
+// the servers a command started, find them, kill one, and see that none is left.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "cli_expect.hpp"
+#include "run_command.hpp"
+
+namespace skillforge::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The installed server, found as the simspark plugin finds it; empty when there is none.
+fs::path installedServer() {
+  std::stringstream path(std::getenv("PATH") ? std::getenv("PATH") : "");
+  std::vector<std::string> folders;
+  for (std::string folder; std::getline(path, folder, ':');) folders.push_back(folder);
+  for (const char* usual : {"/usr/local/bin", "/opt/rcssserver3d/bin"}) folders.emplace_back(usual);
+  for (const std::string& folder : folders)
+    if (::access((fs::path(folder) / "rcssserver3d").c_str(), X_OK) == 0) return fs::canonical(fs::path(folder) / "rcssserver3d");
+  return {};
+}
+
+#define REQUIRE_REAL_SERVER()                                                                                   \
+  if (installedServer().empty())                                                                               \
+  GTEST_SKIP() << "rcssserver3d is not installed (not on PATH, nor in /usr/local/bin or /opt/rcssserver3d/bin); " \
+                  "../shared/rcssserver3d/install.sh installs one"
+
+class Wrapper {
+ public:
+  explicit Wrapper(const fs::path& dir) : dir_(dir) {
+    const fs::path server = installedServer();
+    fs::create_directories(dir / "bin");
+    fs::create_directory_symlink(server.parent_path().parent_path() / "share", dir / "share");
+    std::ofstream(dir / "bin" / "rcssserver3d") << "#!/bin/sh\necho $$ >> '" << (dir / "servers.log").string()
+                                                 << "'\nexec '" << server.string() << "' \"$@\"\n";
+    fs::permissions(dir / "bin" / "rcssserver3d", fs::perms::owner_all);
+    std::ofstream(simulatorFile()) << "simulator = { name = \"simspark\"; serverCommand = \"" << (dir / "bin" / "rcssserver3d").string()
+                                   << "\"; };\n";
+  }
+  fs::path simulatorFile() const { return dir_ / "simspark.cfg"; }
+  std::string option() const { return " --simulator " + simulatorFile().string(); }
+
+  std::vector<pid_t> started() const {
+    std::ifstream in(dir_ / "servers.log");
+    std::vector<pid_t> pids;
+    for (pid_t pid; in >> pid;) pids.push_back(pid);
+    return pids;
+  }
+  int running() const {
+    int n = 0;
+    for (pid_t pid : started()) n += ::kill(pid, 0) == 0 ? 1 : 0;
+    return n;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+std::string shipped(const std::string& config) { return std::string(kSourceDir) + "/configs/" + config; }
+
+nlohmann::json firstExperiment(const CommandResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json all = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(all.at(0)["failure"].is_null()) << all.dump();
+  return all.at(0);
+}
+
+TEST(RealServer, ARunStartsOneServerLeavesNoneAndRecordsEveryBody) {
+  REQUIRE_REAL_SERVER();
+  const auto dir = testDir();
+  const Wrapper server(dir);
+  const auto check = runSkillforge("check " + shipped("kicks/side_kick_left.cfg") + server.option());
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_EQ(server.started().size(), 0u) << "check started a server";
+
+  const auto replay = dir / "side.replay.json";
+  firstExperiment(runSkillforge("run " + shipped("kicks/side_kick_left.cfg") + server.option() + " --json --record " +
+                                replay.string()));
+  EXPECT_EQ(server.started().size(), 1u);
+  EXPECT_EQ(server.running(), 0) << "a server was left running";
+  const nlohmann::json r = nlohmann::json::parse(readFile(replay));
+  ASSERT_EQ(r["bodies"].size(), 23u);
+  const auto& frame = r["frames"].at(100);
+  EXPECT_EQ(frame.size(), 4u + 23u * 7u) << "a frame is the time, the ball and 23 poses";
+  // The torso stands 0.38 m high at the start, the left foot beside it near the floor (mm).
+  EXPECT_NEAR(r["frames"].at(5)[6].get<double>(), 384, 15);
+  EXPECT_LT(r["frames"].at(5)[4 + 22 * 7 + 2].get<double>(), 40);
+}
+
+TEST(RealServer, TheOptimizedForwardKickKicksAndRepeatsExactly) {
+  REQUIRE_REAL_SERVER();
+  const auto dir = testDir();
+  const Wrapper server(dir);
+  const std::string command = "run " + shipped("kicks/forward_kick_right_optimized.cfg") + server.option() + " --json";
+  const auto first = runSkillforge(command);
+  const nlohmann::json kick = firstExperiment(first);
+  EXPECT_GT(kick["ball_displacement_m"]["x"].get<double>(), 2.5) << kick.dump();
+  EXPECT_FALSE(kick["fell"].get<bool>());
+  EXPECT_EQ(runSkillforge(command).out, first.out) << "two fresh servers, the same experiment";
+}
+
+TEST(RealServer, AShippedWalkRunsEndToEnd) {
+  REQUIRE_REAL_SERVER();
+  const auto dir = testDir();
+  const Wrapper server(dir);
+  const nlohmann::json walk = firstExperiment(runSkillforge("run " + shipped("walk/Back.cfg") + server.option() + " --json"));
+  EXPECT_LT(walk["agent_displacement_m"]["x"].get<double>(), -1.0) << walk.dump();  // it walks backwards
+  EXPECT_EQ(server.running(), 0);
+}
+
+// The server is killed with SIGKILL in the middle of the kick (the trace shows how far it got):
+// the simulator starts another, the experiment runs again from the start, and its result is
+// the undisturbed run's, exactly.
+TEST(RealServer, AKilledServerIsRestartedAndTheExperimentRepeatsExactly) {
+  REQUIRE_REAL_SERVER();
+  const auto dir = testDir();
+  const Wrapper undisturbed_server(dir / "undisturbed"), server(dir / "killed");
+  const std::string config = shipped("kicks/forward_kick_right_optimized.cfg");
+  const nlohmann::json undisturbed = firstExperiment(runSkillforge("run " + config + undisturbed_server.option() + " --json"));
+
+  const fs::path trace = dir / "trace.csv", out = dir / "out.json", err = dir / "err.txt";
+  const pid_t run = ::fork();
+  if (run == 0) {
+    const std::string line = "'" + std::string(kSkillforgeExe) + "' run " + config + server.option() + " --json --trace " +
+                             trace.string() + " > " + out.string() + " 2> " + err.string();
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), nullptr);
+    std::_Exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  bool killed = false;
+  while (!killed && std::chrono::steady_clock::now() < deadline) {
+    std::ifstream in(trace);
+    const auto rows = std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+    if (rows > 150 && !server.started().empty()) killed = ::kill(server.started().front(), SIGKILL) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  int status = 0;
+  ::waitpid(run, &status, 0);
+  ASSERT_TRUE(killed) << "the kick never got 150 cycles far";
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(err);
+  const nlohmann::json rerun = nlohmann::json::parse(readFile(out)).at(0);
+  EXPECT_EQ(rerun, undisturbed);
+  EXPECT_EQ(server.started().size(), 3u) << "the killed one, its replacement, and the next experiment's, made ready";
+  EXPECT_EQ(server.running(), 0);
+  const std::string said = readFile(err);
+  EXPECT_NE(said.find("the experiment runs again"), std::string::npos) << said;
+  EXPECT_NE(said.find("(the server's log: " + dir.string()), std::string::npos) << said;  // kept beside the trace
+}
+
+// An optimization on two threads: each worker runs its experiments on servers of its own, side
+// by side, and the log is the same run's on one worker (every experiment on a fresh server).
+TEST(RealServer, TwoWorkersRunTwoServersAndTheSerialRunsLog) {
+  REQUIRE_REAL_SERVER();
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "kick.cfg",
+      "name = \"side_kick\"; seed = 3;\n"
+      "behaviour = { file = \"" + std::string(kSourceDir) + "/behaviors/side_kick_left.xml\"; };\n"
+      "experiment = { numExp = 1; beamAgent = [0.0, 0.0, 0.0]; beamBall = [0.03, 0.16];\n"
+      "  prepare = \"" + std::string(kSourceDir) + "/behaviors/stand.xml\"; waitAfter = 2.0; };\n"
+      "algorithm = { name = \"random\"; batch = 4; };\nbudget = { evaluations = 4; };\nobjectiveScript = \"" +
+      std::string(kSourceDir) + "/configs/objectives/side_kick.lua\";\n");
+  const Wrapper one(dir / "one"), two(dir / "two");
+  const auto serial = runSkillforge("optimize " + config + one.option() + " --out " + (dir / "serial").string());
+  ASSERT_EQ(serial.exit_code, 0) << serial.err << serial.out;
+  const auto threaded = writeConfig(dir, "kick_threads.cfg", readFile(config) + "executor = { name = \"threads\"; threads = 2; };\n");
+  const auto parallel = runSkillforge("optimize " + threaded + two.option() + " --out " + (dir / "parallel").string());
+  ASSERT_EQ(parallel.exit_code, 0) << parallel.err << parallel.out;
+  EXPECT_EQ(readFile(dir / "parallel" / "log.csv"), readFile(dir / "serial" / "log.csv"));
+  // A fresh server for each of the 4 experiments, whichever worker ran it, and for the report.
+  EXPECT_GE(one.started().size(), 4u + 2u);
+  EXPECT_GE(two.started().size(), 4u + 2u);
+  EXPECT_EQ(one.running() + two.running(), 0) << "a server was left running";
+}
+
+}  // namespace
+}  // namespace skillforge::test
