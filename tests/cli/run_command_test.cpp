@@ -46,6 +46,32 @@ TEST(RunCommand, WritesTheTraceAndThePicture) {
   EXPECT_NE(svg.find("torso"), std::string::npos);
 }
 
+// --simulator FILE: FILE's simulator group takes the place of the config's, checked as any.
+TEST(RunCommand, TheSimulatorOptionReplacesTheConfigsSimulator) {
+  const auto dir = testDir();
+  const std::string config = shippedConfig("kicks/side_kick_left.cfg");
+  const auto noisy = writeConfig(dir, "noisy.cfg", "simulator = { name = \"simbody\"; beamNoise = 0.05; };\n");
+  const auto plain = runSkillforge("run '" + config + "' --json");
+  const auto replaced = runSkillforge("run '" + config + "' --json --simulator " + noisy);
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
+  const auto a = nlohmann::json::parse(plain.out).at(0), b = nlohmann::json::parse(replaced.out).at(0);
+  EXPECT_NE(a["agent_initial_position_m"]["x"], b["agent_initial_position_m"]["x"]) << "the beam noise of FILE";
+  // Checked as any simulator group, with FILE's line.
+  const auto bad = writeConfig(dir, "bad.cfg", "# a simulator\nsimulator = { name = \"simbody\"; beamNoise = 7.0; };\n");
+  for (const char* command : {"run ", "check "})
+    expectOneLineError(runSkillforge(command + config + " --simulator " + bad), 2, {bad + ":2", "beamNoise"});
+}
+
+TEST(RunCommand, ASimulatorFileWithoutASimulatorGroupIsOneLine) {
+  const auto dir = testDir();
+  const auto empty = writeConfig(dir, "none.cfg", "name = \"x\";\n");
+  for (const std::string command :
+       {"run " + shippedConfig("kicks/side_kick_left.cfg"), "check " + shippedConfig("kicks/side_kick_left.cfg"),
+        "optimize " + shippedConfig("thesis/side_kick_cmaes.cfg"), "plan " + shippedConfig("plan_exp1_simbody.cfg") + " --execute",
+        "calibrate " + std::string(kSourceDir) + "/domains/domain_II_simbody.cfg"})
+    expectOneLineError(runSkillforge(command + " --simulator " + empty), 2, {empty + ": --simulator needs a file with simulator = {"});
+}
+
 TEST(RunCommand, AMissingBehaviourFileIsOneLineNamingIt) {
   const auto dir = testDir();
   const auto file = writeConfig(dir, "missing.cfg", "behaviour = { file = \"nowhere.xml\"; };\n");
