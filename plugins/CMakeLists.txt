@@ -19,6 +19,7 @@ add_subdirectory(skills/gait)
 add_subdirectory(simulators/common)
 add_subdirectory(simulators/simbody)
 add_subdirectory(simulators/simspark)
+add_subdirectory(simulators/ode)  # optional: needs libode-dev
 add_subdirectory(search/astar)
 add_subdirectory(search/greedy)
 add_subdirectory(objectives/kick_to_point)

@@ -16,6 +16,8 @@ packages=(
   chromium
   # The mpi executor plugin and its test (Open MPI).
   libopenmpi-dev openmpi-bin
+  # The ode simulator, the official server's twin: the server's own engine, ODE 0.16.
+  libode-dev
 )
 
 sudo_cmd=()

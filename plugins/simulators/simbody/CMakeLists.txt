@@ -4,7 +4,7 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 skillforge_add_plugin(simbody KIND simulator
   SOURCES simbody_simulator.cpp nao_system.cpp contact_detection.cpp
           velocity_stepper.cpp compliant_contact.cpp foot_pressure.cpp tree_kinematics.cpp
-  LIBRARIES ${Simbody_LIBRARIES} Eigen3::Eigen skillforge_nao_model)
+  LIBRARIES ${Simbody_LIBRARIES} Eigen3::Eigen skillforge_simulators_common)
 target_include_directories(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${Simbody_INCLUDE_DIR})
 # Debian's Simbody is built without NDEBUG and some of its classes change layout with it: a
 # file compiled with -DNDEBUG against its headers crashes in realizeTopology() (PLATFORM-NOTES).

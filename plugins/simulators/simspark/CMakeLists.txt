@@ -7,10 +7,10 @@ add_library(skillforge_simspark_protocol STATIC sexp.cpp framing.cpp agent_messa
             server_session.cpp)
 target_include_directories(skillforge_simspark_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(skillforge_simspark_protocol PUBLIC SkillForge::sdk Threads::Threads)
+target_link_libraries(skillforge_simspark_protocol PUBLIC SkillForge::sdk skillforge_simulators_common Threads::Threads)
 set_target_properties(skillforge_simspark_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(skillforge_simspark_protocol PRIVATE ${SKILLFORGE_WARNINGS})
 
 skillforge_add_plugin(simspark KIND simulator SOURCES simspark_simulator.cpp
-                      LIBRARIES skillforge_simspark_protocol skillforge_nao_model)
+                      LIBRARIES skillforge_simspark_protocol skillforge_simulators_common)
 target_compile_options(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${SKILLFORGE_WARNINGS})

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "sexp.hpp"
+#include "simspark_frame.hpp"
 
 namespace skillforge::simspark {
 namespace {
@@ -169,32 +170,8 @@ TorsoPose torsoPose(const Slt& m) {
 }
 
 Pose bodyPose(const Slt& m) {
-  // SkillForge's body axes in SimSpark's body frame: forward = +y, left = -x, up = +z. So the
-  // rotation is R = [m1 | -m0 | m2] in columns (m0..m2: SimSpark's local x, y, z axes).
-  const double r00 = m[4], r10 = m[5], r20 = m[6];     // x: SimSpark's y axis
-  const double r01 = -m[0], r11 = -m[1], r21 = -m[2];  // y: minus SimSpark's x axis
-  const double r02 = m[8], r12 = m[9], r22 = m[10];    // z
-  Pose pose;
-  pose.position_m = {m[12], m[13], m[14]};
-  // A rotation matrix to a unit quaternion, from its largest diagonal term (stable everywhere).
-  const double trace = r00 + r11 + r22;
-  double w, x, y, z;
-  if (trace > 0) {
-    const double s = std::sqrt(trace + 1) * 2;
-    w = s / 4, x = (r21 - r12) / s, y = (r02 - r20) / s, z = (r10 - r01) / s;
-  } else if (r00 > r11 && r00 > r22) {
-    const double s = std::sqrt(1 + r00 - r11 - r22) * 2;
-    w = (r21 - r12) / s, x = s / 4, y = (r01 + r10) / s, z = (r02 + r20) / s;
-  } else if (r11 > r22) {
-    const double s = std::sqrt(1 + r11 - r00 - r22) * 2;
-    w = (r02 - r20) / s, x = (r01 + r10) / s, y = s / 4, z = (r12 + r21) / s;
-  } else {
-    const double s = std::sqrt(1 + r22 - r00 - r11) * 2;
-    w = (r10 - r01) / s, x = (r02 + r20) / s, y = (r12 + r21) / s, z = s / 4;
-  }
-  const double norm = std::sqrt(w * w + x * x + y * y + z * z);
-  pose.qw = w / norm, pose.qx = x / norm, pose.qy = y / norm, pose.qz = z / norm;
-  return pose;
+  const double x[3] = {m[0], m[1], m[2]}, y[3] = {m[4], m[5], m[6]}, z[3] = {m[8], m[9], m[10]};
+  return nao::poseFromSimSparkAxes(x, y, z, {m[12], m[13], m[14]});
 }
 
 }  // namespace skillforge::simspark
