@@ -47,6 +47,8 @@ add_library(skillforge_kernel STATIC
   src/run_job.cpp
   src/run_recorder.cpp
   src/run_report.cpp
+  src/simulator_comparison.cpp
+  src/path_overlay.cpp
   src/svg_chart.cpp
   src/thesis_config.cpp
   src/trace_writer.cpp
@@ -71,6 +73,7 @@ add_executable(skillforge
   app/command_fidelity.cpp
   app/command_view.cpp
   app/command_calibrate.cpp
+  app/command_compare.cpp
   app/simulator_option.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})

@@ -40,6 +40,7 @@ add_executable(skillforge_tests
   cli/optimize_command_test.cpp
   cli/plugins_command_test.cpp
   cli/run_command_test.cpp
+  cli/compare_command_test.cpp
   cli/optimize_behaviour_test.cpp
   cli/replay_test.cpp
   cli/objective_plugin_test.cpp
@@ -64,7 +65,7 @@ add_executable(skillforge_tests
 target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/plugins/skills/gait
                            ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
-target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol skillforge_nao_model GTest::gtest_main)
+target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol skillforge_simulators_common GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_FAKE_SIMSPARK_SERVER="$<TARGET_FILE:fake_simspark_server>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,5 +14,6 @@ void addPlanCommand(CLI::App& app, int& exit_code);
 void addFidelityCommand(CLI::App& app, int& exit_code);
 void addViewCommand(CLI::App& app, int& exit_code);
 void addCalibrateCommand(CLI::App& app, int& exit_code);
+void addCompareCommand(CLI::App& app, int& exit_code);
 
 }  // namespace skillforge::cli

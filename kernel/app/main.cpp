@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   skillforge::cli::addFidelityCommand(app, exit_code);
   skillforge::cli::addViewCommand(app, exit_code);
   skillforge::cli::addCalibrateCommand(app, exit_code);
+  skillforge::cli::addCompareCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,15 @@ CLI::Option* addSimulatorOption(CLI::App& command, std::string& file) {
                             "(e.g. configs/simulation/simspark.cfg: the official server)");
 }
 
+CLI::Option* addSimulatorsOption(CLI::App& command, std::vector<std::string>& files) {
+  // One value per occurrence, so `--simulator FILE CONFIG` does not take CONFIG for a second file.
+  return command
+      .add_option("--simulator", files,
+                  "a config file whose simulator = { ... } is compared with the config's; given twice, the "
+                  "first file's simulator is compared with the second's (e.g. configs/simulation/simspark.cfg)")
+      ->allow_extra_args(false);
+}
+
 std::optional<Value> simulatorReplacement(const std::string& file) {
   if (file.empty()) return std::nullopt;
   return kernel::readSimulatorFile(file);

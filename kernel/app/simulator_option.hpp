@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,9 @@ namespace skillforge::cli {
 
 // Adds the option to `command`; `file` receives its value.
 CLI::Option* addSimulatorOption(CLI::App& command, std::string& file);
+
+// `--simulator FILE [--simulator FILE2]` (compare): each occurrence one file, in `files`.
+CLI::Option* addSimulatorsOption(CLI::App& command, std::vector<std::string>& files);
 
 // FILE's simulator group, or nothing when no FILE was given. Throws InputError (exit 2) when FILE
 // cannot be read or has no simulator group.

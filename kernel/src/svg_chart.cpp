@@ -99,10 +99,14 @@ std::string renderSvg(const Chart& chart, int width, int height) {
       svg << "\"/>\n";
     }
   }
+  // 170 px fits short labels; a longer one (a simulator and its file) moves the legend left.
+  std::size_t longest_label = 0;
+  for (const auto& s : chart.series) longest_label = std::max(longest_label, s.label.size());
+  const double legend_x = left + plot_w - std::max(170.0, 28 + 6.5 * double(longest_label));
   double legend_y = top + 16;
   for (const auto& s : chart.series) {
-    svg << "<rect x=\"" << left + plot_w - 170 << "\" y=\"" << legend_y - 9 << "\" width=\"12\" height=\"12\" fill=\""
-        << s.colour << "\"/><text x=\"" << left + plot_w - 152 << "\" y=\"" << legend_y + 1 << "\">"
+    svg << "<rect x=\"" << legend_x << "\" y=\"" << legend_y - 9 << "\" width=\"12\" height=\"12\" fill=\""
+        << s.colour << "\"/><text x=\"" << legend_x + 18 << "\" y=\"" << legend_y + 1 << "\">"
         << escapeMarkup(s.label) << "</text>\n";
     legend_y += 18;
   }
