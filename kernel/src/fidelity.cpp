@@ -158,10 +158,10 @@ FidelityReport measureFidelity(Simulator& sim, const fs::path& captures, const f
       for (int a = 0; a < 3; ++a) rec_g[a].push_back(t.rows[k][gc[a]]), sim_g[a].push_back(g[a]);
       rec_z.push_back(t.rows[k][tz]);
       sim_z.push_back(sim.groundTruth().torso_position_m.z);
-      // Percept k + 1 comes from a step with the command that answered percept k - 1.
+      // The command that answered percept k, sent as the agent sent it: where it first shows is
+      // the simulator's own latency (the server's: percept k + 2).
       JointVelocities c{};
-      if (k >= 1)
-        for (std::size_t j = 0; j < kJointCount; ++j) c[j] = t.rows[k - 1][command[j]];
+      for (std::size_t j = 0; j < kJointCount; ++j) c[j] = t.rows[k][command[j]];
       sim.step(c);
     }
     std::vector<std::pair<std::string, const std::vector<double>*>> columns;

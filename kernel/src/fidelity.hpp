@@ -1,9 +1,10 @@
 // How closely a simulator behaves like the official server: the recorded captures of
 // rcssserver3d (../shared/simspark-captures) replayed on it, signal by signal.
 //  - stand: the robot beamed with every joint at 0, 300 cycles of zero speeds: foot force, height;
-//  - motion: the recorded speed commands (a squat and a leg swing), sent with the server's
-//    latency (a command answers percept k and first shows in percept k + 2): joint angles, gyro,
-//    torso height against every recorded cycle;
+//  - motion: the recorded speed commands (a squat and a leg swing), each sent after the percept
+//    it answered, as the agent sent them, so the simulator's own latency shows (the server's: a
+//    command answering percept k first shows in percept k + 2): joint angles, gyro, torso height
+//    against every recorded cycle;
 //  - ball: sent at 3 m/s on flat ground: where and when it stops.
 #pragma once
 

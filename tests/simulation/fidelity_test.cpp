@@ -9,8 +9,10 @@
 namespace skillforge::test {
 namespace {
 
+// The simbody simulator with the server's latency unless `simulator` says otherwise.
 kernel::FidelityReport fidelityOf(Value simulator) {
   if (!simulator.find("name")) simulator.set("name", Value("simbody"));
+  if (!simulator.find("latency")) simulator.set("latency", Value(1));
   kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
   const kernel::SelectedPlugin selected = kernel::selectPlugin(registry, PluginKind::Simulator, simulator);
   const auto sim = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});

@@ -62,8 +62,8 @@ class OdeSimulator final : public Simulator {
     for (double v : {position_m.x, position_m.y, position_m.z, velocity_m_s.x, velocity_m_s.y, velocity_m_s.z})
       if (!std::isfinite(v)) throw RuntimeError("cannot place the ball: a coordinate is not a number");
     world_->moveBall(position_m, velocity_m_s);
+    previous_ball_.reset();  // no velocity across the jump: the next cycle's is the ball's own
     cycle(JointVelocities{});
-    previous_ball_.reset();
   }
 
   const Perception& step(const JointVelocities& command) override {

@@ -35,6 +35,10 @@ class SimbodySimulator final : public Simulator {
         {"gyroNoise", Value(0.0), "sensor noise: gyroscope standard deviation, deg/s (0 = off)", 0, 100},
         {"beamNoise", Value(0.0), "beam noise: position standard deviation, m (0 = off)", 0, 1},
         {"beamAngleNoise", Value(0.0), "beam noise: heading standard deviation, deg (0 = off)", 0, 45},
+        {"latency", Value(0),
+         "cycles a command waits: 1 as on rcssserver3d (a step moves with the command of the step before, so a "
+         "command answering a percept first shows in the percept two steps on); 0: none",
+         0, 1},
     };
   }
 
@@ -59,6 +63,7 @@ class SimbodySimulator final : public Simulator {
         beam_noise_(context.settings.real("beamNoise")),
         beam_angle_noise_(context.settings.real("beamAngleNoise")),
         clearance_(context.settings.real("beamClearance")),
+        late_commands_(context.settings.integer("latency") > 0),
         random_(context.seed) {
     const Settings& s = context.settings;
     VelocityStepperParams params;
@@ -82,6 +87,7 @@ class SimbodySimulator final : public Simulator {
     stepper_->state() = stepper_->nao().defaultState();
     stepper_->changed();
     perceive();
+    waiting_ = JointVelocities{};
   }
 
   void beamAgent(double x_m, double y_m, double heading_deg) override {
@@ -115,6 +121,10 @@ class SimbodySimulator final : public Simulator {
                            " is not a number");
       clamped[j] = std::clamp(command[j], -kJointSpeedLimit_rad_s, kJointSpeedLimit_rad_s);
     }
+    // With the server's latency the command acts a step later: its beam is a step of its own,
+    // this one's is instantaneous, so a command answering the percept after a beam acts in the
+    // second step after it, as there.
+    if (late_commands_) std::swap(clamped, waiting_);
     stepper_->cycle(clamped, kAgentCycle_s);
     checkDiverged();
     perceive();
@@ -182,6 +192,8 @@ class SimbodySimulator final : public Simulator {
 
   static constexpr double kDivergedSpeed = 500;
   double joint_noise_, gyro_noise_, beam_noise_, beam_angle_noise_, clearance_;
+  bool late_commands_;
+  JointVelocities waiting_{};  // with latency: the command the next step moves with
   Random random_;
   std::unique_ptr<VelocityStepper> stepper_;
   Perception perception_;

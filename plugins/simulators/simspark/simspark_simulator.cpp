@@ -14,6 +14,7 @@
 //   simulator = { name = "simspark"; };
 //   simulator = { name = "simspark"; server = "connect"; host = "127.0.0.1"; agentPort = 3100; monitorPort = 3200; };
 #include <algorithm>
+#include <cstdio>
 #include <arpa/inet.h>
 #include <cmath>
 #include <filesystem>
@@ -186,11 +187,11 @@ class SimsparkSimulator final : public Simulator {
   }
 
   void placeBall(const Vec3& position_m, const Vec3& velocity_m_s) override {
+    previous_ball_.reset();  // no velocity across the jump: the next cycle's is the ball's own
     guarded([&] {
       server_.session->sendTrainerCommand(ballCommand(position_m, velocity_m_s));
       cycle(JointVelocities{});
     });
-    previous_ball_.reset();
   }
 
   const Perception& step(const JointVelocities& command) override {
@@ -239,7 +240,8 @@ class SimsparkSimulator final : public Simulator {
     server_ = Server{};  // the old server goes first: two would be more memory and CPU than needed
     try {
       server_ = next.get();
-    } catch (const RuntimeError&) {  // one more try: a server may fail to start now and then
+    } catch (const RuntimeError& e) {  // one more try: a server may fail to start now and then
+      std::fprintf(stderr, "skillforge: note: simulator 'simspark': %s; starting another\n", e.what());
       server_ = launcher_->run([this] { return startServer(); }).get();
     }
     if (fresh_reset_) spare_ = launcher_->run([this] { return startServer(); });
