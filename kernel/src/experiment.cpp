@@ -55,6 +55,8 @@ SettingsSchema ExperimentProtocol::schema() {
                   "where the agent is beamed: [x, y, heading in deg]"),
       listSetting("beamBall", Value::Type::Float, {},
                   "where the ball is put at the start: [x, y] (empty: where it is)"),
+      listSetting("ballVelocity", Value::Type::Float, {},
+                  "with beamBall: the ball's velocity as the behaviour starts, [vx, vy] m/s (a pass; empty: at rest)"),
       {"waitBefore", Value(1.0), "seconds to wait after the beam before the behaviour", 0, 60},
       {"useGyroStabilization", Value(false),
        "wait until every gyro axis is inside ]-5, 5[ deg/s instead of waitBefore"},
@@ -81,6 +83,16 @@ ExperimentProtocol ExperimentProtocol::fromSettings(const Settings& s) {
   if (!ball.items().empty()) {
     checkOnField(ball, 2, "[x, y] (or empty)");
     p.ball_m = Vec3{ball.items()[0].asFloat(), ball.items()[1].asFloat(), kBallRadius_m};
+  }
+  if (const Value& v = s.at("ballVelocity"); !v.items().empty()) {
+    if (ball.items().empty())
+      throw InputError(v.where.describe() + ": 'ballVelocity' needs 'beamBall': where the ball starts from");
+    if (v.items().size() != 2)
+      throw InputError(v.where.describe() + ": 'ballVelocity' must be [vx, vy] (m/s), not " +
+                       std::to_string(v.items().size()) + " numbers");
+    p.ball_velocity_m_s = {v.items()[0].asFloat(), v.items()[1].asFloat(), 0};
+    if (std::hypot(p.ball_velocity_m_s.x, p.ball_velocity_m_s.y) > 30)
+      throw InputError(v.where.describe() + ": 'ballVelocity' is faster than 30 m/s; no kick sends a ball that fast");
   }
   p.wait_before_s = s.real("waitBefore");
   p.gyro_stabilization = s.flag("useGyroStabilization");
@@ -125,8 +137,8 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     } else {
       for (double t = h / 2; t < protocol.wait_before_s; t += h) sim.step(controller.hold(sim.perception(), h));
     }
-    // The ball where it belongs and at rest, whatever the settling did to it.
-    if (protocol.ball_m) sim.placeBall(*protocol.ball_m, {});
+    // The ball where it belongs, at rest (or passed), whatever the settling did to it.
+    if (protocol.ball_m) sim.placeBall(*protocol.ball_m, protocol.ball_velocity_m_s);
 
     const GroundTruth initial = sim.groundTruth();
     data.stabilization_time_s = sim.perception().time_s - start_time;

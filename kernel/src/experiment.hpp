@@ -21,6 +21,7 @@ namespace skillforge::kernel {
 struct ExperimentProtocol {
   double agent_x_m = 0, agent_y_m = 0, agent_heading_deg = 0;  // beamAgent
   std::optional<Vec3> ball_m;                                   // beamBall (on the ground)
+  Vec3 ball_velocity_m_s;                                       // ballVelocity, as the behaviour starts
   double wait_before_s = 1.0;
   bool gyro_stabilization = false;  // instead of wait_before: until every gyro axis is in ]-5, 5[
   double gyro_threshold_deg_s = 5.0;
