@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
+#include <set>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +23,30 @@ extern char** environ;  // the parent's environment, copied for the server
 
 namespace skillforge::simspark {
 namespace fs = std::filesystem;
+namespace {
+
+// The ports this process's servers have been given. The system hands out a free port, but a
+// server binds it only a tenth of a second later: two servers started side by side (workers,
+// and the spare each prepares) could be given the same one, and an agent would then join the
+// other's server.
+std::mutex ports_mutex;
+std::set<int> ports_taken;
+
+int takeFreePort() {
+  const std::lock_guard<std::mutex> lock(ports_mutex);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int port = freeLoopbackPort();
+    if (ports_taken.insert(port).second) return port;
+  }
+  throw RuntimeError("simspark: no free port on 127.0.0.1 that no other server of this run was given");
+}
+
+void releasePort(int port) {
+  const std::lock_guard<std::mutex> lock(ports_mutex);
+  ports_taken.erase(port);
+}
+
+}  // namespace
 
 ServerProcess::ServerProcess(const ServerInstallation& server, const std::string& command, const fs::path& settings_dir) {
   std::string pattern = (fs::temp_directory_path() / "skillforge-simspark-XXXXXX").string();
@@ -28,14 +54,14 @@ ServerProcess::ServerProcess(const ServerInstallation& server, const std::string
   home_ = pattern;
   try {
     writeServerSettings(server, settings_dir, home_ / ".simspark");
+    agent_port_ = takeFreePort();
+    monitor_port_ = takeFreePort();
   } catch (...) {
+    releasePort(agent_port_);
     std::error_code ec;
     fs::remove_all(home_, ec);  // nothing half-made is left
     throw;
   }
-  agent_port_ = freeLoopbackPort();
-  do monitor_port_ = freeLoopbackPort();
-  while (monitor_port_ == agent_port_);
   std::vector<std::string> args;
   std::stringstream words(command);
   for (std::string word; words >> word;) args.push_back(word);
@@ -59,6 +85,8 @@ ServerProcess::ServerProcess(const ServerInstallation& server, const std::string
   pid_ = ::fork();
   if (pid_ < 0) {
     const std::string why = std::strerror(errno);
+    releasePort(agent_port_);
+    releasePort(monitor_port_);
     std::error_code ec;
     fs::remove_all(home_, ec);
     throw RuntimeError("simspark: cannot start " + args[0] + ": " + why);
@@ -84,6 +112,8 @@ ServerProcess::~ServerProcess() {
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, nullptr, 0);
   }
+  releasePort(agent_port_);
+  releasePort(monitor_port_);
   std::error_code ec;
   fs::remove_all(home_, ec);
 }
