@@ -265,7 +265,7 @@ TEST(SimsparkBackend, AServerThatNeverAcceptsFailsInOneLineAndLeavesNothingRunni
   std::filesystem::permissions(script, std::filesystem::perms::owner_all);
   const auto config = startingConfig(dir, script.string(), "serverSettings = \"" + serverSettings(dir).string() + "\"; startTimeout = 1.0;");
   const auto r = runSkillforge("run " + config + " --trace " + (dir / "trace.csv").string());
-  expectOneLineError(r, 1, {"cannot connect to 127.0.0.1:", "(the server's log: " + dir.string() + "/simspark-server-"});
+  expectOneLineError(r, 1, {"the server did not listen on ports", "within 1", "(the server's log: " + dir.string() + "/simspark-server-"});
   const auto s = std::system("pgrep -f 'sleep 61.437[5]' > /dev/null");
   EXPECT_FALSE(WIFEXITED(s) && WEXITSTATUS(s) == 0) << "the server was left running";
 }

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -44,6 +45,36 @@ int takeFreePort() {
 void releasePort(int port) {
   const std::lock_guard<std::mutex> lock(ports_mutex);
   ports_taken.erase(port);
+}
+
+// The inodes of the sockets listening on `port`, from the kernel's tables.
+std::set<std::string> listeningSockets(int port) {
+  std::set<std::string> inodes;
+  for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string slot, local, remote, state, queues, timer, retransmits, uid, timeout, inode;
+      fields >> slot >> local >> remote >> state >> queues >> timer >> retransmits >> uid >> timeout >> inode;
+      const std::size_t colon = local.rfind(':');
+      if (state != "0A" || colon == std::string::npos) continue;  // 0A: LISTEN
+      if (std::stoi(local.substr(colon + 1), nullptr, 16) == port) inodes.insert(inode);
+    }
+  }
+  return inodes;
+}
+
+// The inodes of the sockets process `pid` holds.
+std::set<std::string> socketsOf(pid_t pid) {
+  std::set<std::string> inodes;
+  std::error_code ec;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    const std::string target = fs::read_symlink(fd.path(), ec).string();
+    if (target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
+  }
+  return inodes;
 }
 
 }  // namespace
@@ -131,6 +162,32 @@ void ServerProcess::checkRunning() {
                     : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
                                           : "stopped";
   throw RuntimeError("simspark: the server " + how);
+}
+
+void ServerProcess::waitUntilListening(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (true) {
+    checkRunning();
+    // The listening sockets first, then ours: a socket the server opens in between is then
+    // not yet seen, rather than seen as another program's.
+    const std::set<std::string> listening_agent = listeningSockets(agent_port_), listening_monitor = listeningSockets(monitor_port_);
+    const std::set<std::string> mine = socketsOf(pid_);
+    bool ready = true;
+    for (const int port : {agent_port_, monitor_port_}) {
+      const std::set<std::string>& listening = port == agent_port_ ? listening_agent : listening_monitor;
+      bool ours = false;
+      for (const std::string& inode : listening) ours = ours || mine.count(inode) > 0;
+      if (!ours && !listening.empty())
+        throw RuntimeError("simspark: another program listens on port " + std::to_string(port) +
+                           ", given to this server too");
+      ready = ready && ours;
+    }
+    if (ready) return;
+    if (std::chrono::steady_clock::now() > deadline)
+      throw RuntimeError("simspark: the server did not listen on ports " + std::to_string(agent_port_) + " and " +
+                         std::to_string(monitor_port_) + " within " + std::to_string(timeout_s) + " s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 fs::path ServerProcess::keepLog(const fs::path& dir) const {

@@ -30,6 +30,11 @@ class ServerProcess {
   double ageSeconds() const;
   // Throws RuntimeError (naming how it ended) when the server process is no longer running.
   void checkRunning();
+  // Waits until this server listens on both its ports: another program on the machine may have
+  // been given one of them too, and an agent must not join another program's server. Throws
+  // RuntimeError when another program listens there, when the server exits, or after
+  // timeout_s.
+  void waitUntilListening(double timeout_s);
   // Copies the server's log so far into `dir` (empty: the working directory) and returns the
   // copy's path; the private HOME, with the original, goes when the server does.
   std::filesystem::path keepLog(const std::filesystem::path& dir) const;

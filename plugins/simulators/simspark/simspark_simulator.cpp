@@ -217,21 +217,30 @@ class SimsparkSimulator final : public Simulator {
 
  private:
   // On the launcher's thread (server_launcher.hpp). A server that does not get ready is
-  // killed, its log kept, and the error says where.
+  // killed, its log kept, and the error says where. One whose port another program was given
+  // too is started again on other ports.
   Server startServer() const {
-    Server s;
-    s.process = std::make_unique<ServerProcess>(installation_, command_, settings_dir_);
-    ServerEndpoint endpoint = endpoint_;
-    endpoint.agent_port = s.process->agentPort();
-    endpoint.monitor_port = s.process->monitorPort();
-    ServerProcess& process = *s.process;
-    endpoint.between_attempts = [&process] { process.checkRunning(); };  // a server that exited will not accept
-    try {
-      s.session = std::make_unique<ServerSession>(endpoint, agent_);
-    } catch (const RuntimeError& e) {
-      throw RuntimeError(e.what() + withLog(process));
+    for (int attempt = 1;; ++attempt) {
+      Server s;
+      s.process = std::make_unique<ServerProcess>(installation_, command_, settings_dir_);
+      ServerProcess& process = *s.process;
+      try {
+        process.waitUntilListening(endpoint_.connect_timeout_s);
+      } catch (const RuntimeError& e) {
+        if (attempt < 3 && std::string(e.what()).find("another program listens") != std::string::npos) continue;
+        throw RuntimeError(e.what() + withLog(process));
+      }
+      ServerEndpoint endpoint = endpoint_;
+      endpoint.agent_port = process.agentPort();
+      endpoint.monitor_port = process.monitorPort();
+      endpoint.between_attempts = [&process] { process.checkRunning(); };
+      try {
+        s.session = std::make_unique<ServerSession>(endpoint, agent_);
+      } catch (const RuntimeError& e) {
+        throw RuntimeError(e.what() + withLog(process));
+      }
+      return s;
     }
-    return s;
   }
 
   // The spare server if one is being made ready, else a new one; and the next spare begins.
