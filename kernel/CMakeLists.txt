@@ -21,6 +21,8 @@ add_library(skillforge_kernel STATIC
   src/experiment.cpp
   src/file_text.cpp
   src/fidelity.cpp
+  src/recording_fidelity.cpp
+  src/server_recording.cpp
   src/experiment_json.cpp
   src/experiment_setup.cpp
   src/joint_controller.cpp

@@ -59,6 +59,7 @@ add_executable(skillforge_tests
   simulation/simbody_determinism_test.cpp
   simulation/simbody_physics_test.cpp
   simulation/fidelity_test.cpp
+  simulation/server_recordings_test.cpp
   simspark/protocol_test.cpp
   simspark/simspark_backend_test.cpp
   simspark/real_server_test.cpp)
@@ -76,6 +77,12 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point skillforge_objective_walk
                  skillforge_simulator_simspark fake_simspark_server
                  ${fixture_targets})
+if(TARGET skillforge_simulator_ode)
+  target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_HAVE_ODE_PLUGIN)
+  add_dependencies(skillforge_tests skillforge_simulator_ode)
+else()
+  message(STATUS "SkillForge: the twin's tests are skipped (libode-dev is not installed)")
+endif()
 if(TARGET skillforge_executor_mpi)
   add_dependencies(skillforge_tests skillforge_executor_mpi)
 endif()

@@ -1,5 +1,7 @@
-// skillforge fidelity [--simulator CONFIG] [--captures DIR] [--out DIR] [--json]: replay the
-// official server's recordings on a simulator and report how closely it follows them.
+// skillforge fidelity [--simulator CONFIG] [--captures DIR] [--recordings DIR] [--out DIR] [--json]:
+// replay the official server's captures on a simulator, run its recordings' configs there, and
+// report how closely it follows the server.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -8,29 +10,63 @@
 #include "fidelity.hpp"
 #include "plugin_objects.hpp"
 #include "plugin_selection.hpp"
+#include "recording_fidelity.hpp"
 #include "simulator_option.hpp"
 
 namespace skillforge::cli {
+namespace {
+
+void printRecordings(const std::vector<kernel::RecordingFidelity>& recordings) {
+  if (recordings.empty()) return;
+  std::cout << "\nrecordings of the server (simulated - server)      ball m   displ. m  turn deg  joints RMS deg   torso m\n";
+  int held = 0;
+  for (const auto& r : recordings) {
+    held += r.misses.empty() ? 1 : 0;
+    const std::size_t worst = r.difference.worstJoint();
+    std::cout << std::left << std::setw(11) << r.set << std::setw(30) << r.name << std::right << std::fixed
+              << std::setprecision(3) << std::setw(9)
+              << std::hypot(r.simulated.ball_displacement_m.x, r.simulated.ball_displacement_m.y) -
+                     std::hypot(r.server.ball_displacement_m.x, r.server.ball_displacement_m.y)
+              << std::setw(10) << r.displacement_error_m << std::setprecision(1) << std::setw(10)
+              << r.difference.agent_turn_deg << std::setprecision(2) << std::setw(8)
+              << r.difference.joint_angle_rms_deg << " " << std::left << std::setw(6) << kJoints[worst].name << std::right
+              << std::setprecision(4) << std::setw(10) << r.difference.torso_height_rms_m << "  "
+              << (r.misses.empty() ? "holds" : "MISSES: ");
+    for (std::size_t k = 0; k < r.misses.size(); ++k) std::cout << (k ? "; " : "") << r.misses[k];
+    std::cout << '\n';
+  }
+  std::cout << held << " of " << recordings.size() << " recordings hold\n";
+}
+
+}  // namespace
 
 void addFidelityCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("fidelity", "Replay the official server's recordings on a simulator and compare");
   struct Args {
-    std::string config, captures = "tests/data/simspark-captures", out;
+    std::string config, captures = "tests/data/simspark-captures", recordings = "tests/data/server-recordings", out;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
   addSimulatorOption(*cmd, args->config);
   cmd->add_option("--captures", args->captures, "the simspark-captures folder");
+  cmd->add_option("--recordings", args->recordings,
+                  "the server recordings (set/name/ with run.cfg, server.csv, outcome.json; \"\": none)");
   cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
-    const kernel::SelectedPlugin selected =
-        kernel::selectSimulator(registry, Value::group(), simulatorReplacement(args->config));
+    std::optional<Value> group = simulatorReplacement(args->config);
+    if (!group) group = Value::group();
+    const kernel::SelectedPlugin selected = kernel::selectSimulator(registry, Value::group(), group);
     const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
+    std::vector<kernel::RecordingFidelity> recordings;
+    if (!args->recordings.empty())
+      recordings = kernel::measureRecordings(kernel::readServerRecordings(args->recordings), registry, group);
     if (args->json) {
-      std::cout << kernel::toJson(r).dump(2) << '\n';
+      nlohmann::ordered_json report = kernel::toJson(r);
+      report["recordings"] = kernel::toJson(recordings);
+      std::cout << report.dump(2) << '\n';
     } else {
       std::cout << std::fixed << std::setprecision(3) << "standing: foot force " << r.stand_force_simulated_n
                 << " N (recorded " << r.stand_force_recorded_n << "), torso height " << r.stand_height_simulated_m
@@ -42,6 +78,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
                 << " deg/s; torso height RMS " << r.torso_height.rms << " m\n"
                 << "ball: stops at " << r.ball_stop_simulated_m << " m after " << r.ball_stop_time_simulated_s
                 << " s (recorded " << r.ball_stop_recorded_m << " m, " << r.ball_stop_time_recorded_s << " s)\n";
+      printRecordings(recordings);
     }
     exit_code = 0;
   });

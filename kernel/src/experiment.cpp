@@ -116,8 +116,10 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
   std::optional<double> behaviour_start;
   try {
     sim.reset(seed);
-    sim.beamAgent(protocol.agent_x_m, protocol.agent_y_m, protocol.agent_heading_deg);
+    // The ball first: on the server the ball rests at the centre of the field until it is
+    // placed, and a robot beamed there would land with its feet in it.
     if (protocol.ball_m) sim.placeBall(*protocol.ball_m, {});
+    sim.beamAgent(protocol.agent_x_m, protocol.agent_y_m, protocol.agent_heading_deg);
     start_time = sim.perception().time_s;
     controller.reset(sim.perception());
 

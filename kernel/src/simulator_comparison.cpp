@@ -273,10 +273,10 @@ void SimulatorComparison::setDiagnosticsDir(const std::filesystem::path& dir) {
   job_b_->setup().setDiagnosticsDir(dir);
 }
 
-ExperimentRecording SimulatorComparison::record(const RunJob& job, Simulator& simulator, std::uint64_t seed, Side side,
-                                                int k, const Hooks& hooks) const {
+ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& simulator, std::uint64_t seed,
+                                     const std::function<CycleObserver()>& more) {
   ExperimentRecording recording;
-  CycleObserver more = hooks.observe ? hooks.observe(side, k) : CycleObserver{};
+  CycleObserver observe_more = more ? more() : CycleObserver{};
   double last_time = -std::numeric_limits<double>::infinity();
   const CycleObserver observer = [&](const Simulator& s, const Perception& p, const GroundTruth& g,
                                      const JointVelocities& command) {
@@ -285,17 +285,17 @@ ExperimentRecording SimulatorComparison::record(const RunJob& job, Simulator& si
     if (p.time_s < last_time) {
       recording.joint_angle_deg.clear();
       recording.truth.clear();
-      if (hooks.observe) {
-        more = {};  // the old observer closes its file before the new one opens it
-        more = hooks.observe(side, k);
+      if (more) {
+        observe_more = {};  // the old observer closes its file before the new one opens it
+        observe_more = more();
       }
     }
     last_time = p.time_s;
     recording.joint_angle_deg.push_back(p.joint_angle_deg);
     recording.truth.push_back(g);
-    if (more) more(s, p, g, command);
+    if (observe_more) observe_more(s, p, g, command);
   };
-  recording.data = job.setup().run(simulator, initialPoint(job.setup().behaviour().parameters()), seed, observer);
+  recording.data = setup.run(simulator, initialPoint(setup.behaviour().parameters()), seed, observer);
   return recording;
 }
 
@@ -312,8 +312,12 @@ ComparisonReport SimulatorComparison::run(const Hooks& hooks) const {
     ExperimentComparison e;
     e.index = k;
     e.seed = RunJob::experimentSeed(report.seed, static_cast<std::uint64_t>(k));
-    const ExperimentRecording a = record(*job_a_, *simulator_a, e.seed, Side::A, k, hooks);
-    const ExperimentRecording b = record(*job_b_, *simulator_b, e.seed, Side::B, k, hooks);
+    const auto observers = [&](Side side) -> std::function<CycleObserver()> {
+      if (!hooks.observe) return {};
+      return [&hooks, side, k] { return hooks.observe(side, k); };
+    };
+    const ExperimentRecording a = recordExperiment(job_a_->setup(), *simulator_a, e.seed, observers(Side::A));
+    const ExperimentRecording b = recordExperiment(job_b_->setup(), *simulator_b, e.seed, observers(Side::B));
     e.a = a.data;
     e.b = b.data;
     e.cycles_a = a.truth.size();

@@ -66,6 +66,12 @@ struct Differences {
 // Compares two recordings of one experiment.
 Differences compareRecordings(const ExperimentRecording& a, const ExperimentRecording& b);
 
+// Runs one experiment of `setup`'s behaviour (its starting parameters) and records every cycle.
+// `more` gives more observers of it, asked again when the experiment starts over (a server
+// replaced mid-experiment): the first attempt's cycles are not the experiment's.
+ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& simulator, std::uint64_t seed,
+                                     const std::function<CycleObserver()>& more = {});
+
 struct ExperimentComparison {
   int index = 0;
   std::uint64_t seed = 0;
@@ -121,9 +127,6 @@ class SimulatorComparison {
   ComparisonReport run(const Hooks& hooks = {}) const;
 
  private:
-  ExperimentRecording record(const RunJob& job, Simulator& simulator, std::uint64_t seed, Side side, int k,
-                             const Hooks& hooks) const;
-
   std::string config_;
   ComparedSimulator a_, b_;
   std::unique_ptr<RunJob> job_a_, job_b_;

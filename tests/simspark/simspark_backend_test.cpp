@@ -274,8 +274,8 @@ TEST(SimsparkBackend, AServerThatExitsAtOnceIsSaidAtOnce) {
   const auto dir = testDir();
   const auto config = startingConfig(dir, "false", "serverSettings = \"" + serverSettings(dir).string() + "\"; startTimeout = 60.0;");
   const auto started = std::chrono::steady_clock::now();
-  const auto r = runSkillforge("run " + config);
-  expectOneLineError(r, 1, {"the server exited with status 1"});
+  const auto r = runSkillforge("run " + config + " --trace " + (dir / "trace.csv").string());
+  expectOneLineError(r, 1, {"the server exited with status 1", "(the server's log: " + dir.string()});
   EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30)) << "it waited for startTimeout";
 }
 

@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Probe: the right ankle pitch swings 20 -> 40 -> 5 -> 20 deg, 0.3 s a slot, standing. -->
+<behavior name="AnkleSwingMedium" type="SlotBehavior">
+  <slot name="up" delta="0.3">
+    <move id="rlj5" angle="40"/>
+  </slot>
+  <slot name="down" delta="0.3">
+    <move id="rlj5" angle="5"/>
+  </slot>
+  <slot name="return" delta="0.3">
+    <move id="rlj5" angle="20"/>
+  </slot>
+</behavior>
