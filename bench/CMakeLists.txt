@@ -12,7 +12,10 @@ function(skillforge_add_benchmark name source)
   add_dependencies(skillforge_bench_${name} ${BENCH_PLUGINS})
 endfunction()
 
-skillforge_add_benchmark(simulator simulator_bench.cpp PLUGINS skillforge_simulator_simbody skillforge_skill_slot)
+skillforge_add_benchmark(simulator simulator_bench.cpp PLUGINS skillforge_simulator_simbody skillforge_simulator_simspark skillforge_skill_slot)
+if(TARGET skillforge_simulator_ode)
+  add_dependencies(skillforge_bench_simulator skillforge_simulator_ode)
+endif()
 skillforge_add_benchmark(planner planner_bench.cpp PLUGINS skillforge_search_astar skillforge_search_greedy)
 
 # bench/optimizers: a plain program (not Google Benchmark): it measures quality, not speed.

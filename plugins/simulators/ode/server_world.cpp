@@ -70,7 +70,12 @@ struct ServerWorld::Geom {
 };
 
 ServerWorld::ServerWorld() {
+  dAllocateODEDataForThread(dAllocateMaskAll);
   world_ = dWorldCreate();
+  // A threading implementation of its own (single-threaded, as the server's): ODE's default one
+  // is shared by every world, and two simulators stepping on two threads corrupted it.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0, 0, kGravity);
   dWorldSetCFM(world_, 1e-5f);
   dWorldSetAutoDisableFlag(world_, 1);  // before any body: every body gets the flag (spark.rb)
@@ -95,7 +100,9 @@ ServerWorld::ServerWorld() {
 ServerWorld::~ServerWorld() {
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(root_);  // and every geom and sub-space in it (cleanup on)
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
   for (Geom* g : geoms_) delete g;
 }
 
@@ -299,6 +306,7 @@ void ServerWorld::collide(dGeomID o1, dGeomID o2) {
 }
 
 void ServerWorld::cycle(const JointVelocities& command) {
+  dAllocateODEDataForThread(dAllocateMaskAll);  // this thread's collision data (an executor's threads come and go)
   applyHingeCommands(command);
   applyTrainerCommands();
   sent_ = built_;

@@ -61,6 +61,7 @@ class ServerWorld {
   void moveAndRotateAgent(const Vec3f& pos, float angle_deg);
 
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
   dSpaceID root_ = nullptr, robot_space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::vector<Geom*> geoms_;  // the user data of every geom
