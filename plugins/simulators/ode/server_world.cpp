@@ -87,6 +87,7 @@ ServerWorld::ServerWorld() {
       if (serverHinges()[h].effector == kJoints[j].effector) hinge_of_joint_[j] = h;
   makeField();
   makeRobot();
+  frozen_at_s_.fill(-1000);
   // The scene's cycle: the robot falls from its spawn point; then the init puts it at the team's
   // position, where it stands through the handshake; PlayOn comes with the monitor.
   cycle(JointVelocities{});
@@ -194,6 +195,83 @@ void ServerWorld::makeRobot() {
     hinges_.push_back(joint);
   }
   last_torso_velocity_ = toFloat(dBodyGetLinearVel(bodies_[0]));
+
+  // The rule's boxes: every box collider, in the scene graph's order (the bodies'); an arm's box
+  // freezes its arm's joints, a leg's its leg's; a thigh is spared the torso, a shank its thigh,
+  // a foot its shank (addNotCollideWithColliderName).
+  for (std::size_t i = 0; i < serverBodies().size(); ++i) {
+    const ServerBody& b = serverBodies()[i];
+    if (b.collider != Collider::Box) continue;
+    RuleBox box{i, Vec3f{float(b.size_m[0]), float(b.size_m[1]), float(b.size_m[2])} * 0.5f, {}, -1};
+    const std::string_view name = b.name;
+    const bool arm = name.find("arm") != std::string_view::npos;
+    const bool leg = name.find("thigh") != std::string_view::npos || name.find("shank") != std::string_view::npos ||
+                     name.find("foot") != std::string_view::npos;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      const std::string_view joint = kJoints[j].name;  // laj3, rlj5
+      if ((arm && joint.size() == 4 && joint[0] == name[0] && joint.substr(1, 2) == "aj") ||
+          (leg && joint.size() == 4 && joint[0] == name[0] && joint.substr(1, 2) == "lj"))
+        box.freezes.push_back(j);
+    }
+    if (leg && !rule_boxes_.empty())  // the box just before it: the torso or the part above
+      box.spared_by_next = name.find("thigh") != std::string_view::npos ? 0 : static_cast<int>(rule_boxes_.size()) - 1;
+    rule_boxes_.push_back(std::move(box));
+  }
+}
+
+namespace {
+
+float dot(const Vec3f& a, const Vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3f cross(const Vec3f& a, const Vec3f& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+
+// BoxCollider::CheckCollisions with its tolerance: no separating plane among the 15 axes, where a
+// plane separates when the centres' distance along it plus the tolerance exceeds the boxes'
+// extents along it (so they must overlap by more than the tolerance, and an axis pair that is
+// exactly parallel gives a zero axis that always "separates").
+bool overlapBeyond(const Mat4f& t1, const Vec3f& h1, const Mat4f& t2, const Vec3f& h2, float tolerance) {
+  const Vec3f a[3] = {{t1.m[0], t1.m[1], t1.m[2]}, {t1.m[4], t1.m[5], t1.m[6]}, {t1.m[8], t1.m[9], t1.m[10]}};
+  const Vec3f b[3] = {{t2.m[0], t2.m[1], t2.m[2]}, {t2.m[4], t2.m[5], t2.m[6]}, {t2.m[8], t2.m[9], t2.m[10]}};
+  const Vec3f r = t2.pos() - t1.pos();
+  const auto separates = [&](const Vec3f& plane) {
+    return std::fabs(dot(r, plane)) + tolerance >
+           std::fabs(dot(a[0] * h1.x, plane)) + std::fabs(dot(a[1] * h1.y, plane)) + std::fabs(dot(a[2] * h1.z, plane)) +
+               std::fabs(dot(b[0] * h2.x, plane)) + std::fabs(dot(b[1] * h2.y, plane)) + std::fabs(dot(b[2] * h2.z, plane));
+  };
+  for (int i = 0; i < 3; ++i)
+    if (separates(a[i])) return false;
+  for (int i = 0; i < 3; ++i)
+    if (separates(b[i])) return false;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (separates(cross(a[i], b[j]))) return false;
+  return true;
+}
+
+}  // namespace
+
+void ServerWorld::analyseSelfCollisions() {
+  constexpr float kTolerance_m = 0.04f, kFrozen_s = 1.0f, kThaw_s = 2.0f;
+  for (std::size_t i = 0; i < rule_boxes_.size(); ++i)
+    for (std::size_t k = i + 1; k < rule_boxes_.size(); ++k) {
+      if (rule_boxes_[k].spared_by_next == static_cast<int>(i)) continue;
+      const Mat4f t1 = Mat4f::ofBody(bodies_[rule_boxes_[i].body], true), t2 = Mat4f::ofBody(bodies_[rule_boxes_[k].body], true);
+      if (!overlapBeyond(t1, rule_boxes_[i].half_extents, t2, rule_boxes_[k].half_extents, kTolerance_m)) continue;
+      for (const RuleBox* box : {&rule_boxes_[i], &rule_boxes_[k]})
+        for (const std::size_t j : box->freezes)
+          if (game_time_s_ - frozen_at_s_[j] > kFrozen_s + kThaw_s) {
+            frozen_at_s_[j] = game_time_s_;
+            frozen_[j] = true;
+          }
+    }
+}
+
+void ServerWorld::updateSelfCollisions() {
+  constexpr float kFrozen_s = 1.0f, kThaw_s = 2.0f;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (frozen_at_s_[j] < 0) continue;
+    if (game_time_s_ - frozen_at_s_[j] >= kFrozen_s) frozen_[j] = false;
+    if (game_time_s_ - frozen_at_s_[j] >= kFrozen_s + kThaw_s) frozen_at_s_[j] = -1000;
+  }
 }
 
 // HingeEffector::Realize: clamp to the joint's speed, and set the motor only while the joint is
@@ -203,7 +281,7 @@ void ServerWorld::applyHingeCommands(const JointVelocities& command) {
     const ServerHinge& h = serverHinges()[hinge_of_joint_[j]];
     const dJointID joint = hinges_[hinge_of_joint_[j]];
     const float given = float(command[j]), limit = float(h.max_speed_rad_s);
-    const float v = given > 0 ? std::min(given, limit) : std::max(given, -limit);
+    const float v = frozen_[j] ? 0.0f : given > 0 ? std::min(given, limit) : std::max(given, -limit);
     const float angle_deg = radToDeg(dJointGetHingeAngle(joint));
     const float high = float(dJointGetHingeParam(joint, dParamHiStop)), low = float(dJointGetHingeParam(joint, dParamLoStop));
     if (angle_deg < high * 180.0 / M_PI && angle_deg > low * 180.0 / M_PI) dJointSetHingeParam(joint, dParamVel, v);
@@ -321,6 +399,10 @@ void ServerWorld::cycle(const JointVelocities& command) {
     dBodySetLinearVel(ball_, 0, 0, 0);
     dBodySetAngularVel(ball_, 0, 0, 0);
     dBodyEnable(ball_);
+  } else {  // the game runs: its clock, and the rule on self-collisions
+    game_time_s_ += kStep_s;
+    analyseSelfCollisions();
+    updateSelfCollisions();
   }
   built_ = buildPercept();
 }

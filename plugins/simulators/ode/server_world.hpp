@@ -59,6 +59,8 @@ class ServerWorld {
   void prePhysics();
   Perception buildPercept();
   void moveAndRotateAgent(const Vec3f& pos, float angle_deg);
+  void analyseSelfCollisions();
+  void updateSelfCollisions();
 
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;
@@ -70,6 +72,20 @@ class ServerWorld {
   std::vector<dJointID> hinges_;  // parallel to serverHinges()
   std::array<std::size_t, kJointCount> hinge_of_joint_{};  // kJoints index -> serverHinges() index
   bool play_on_ = false;
+  float game_time_s_ = 0;  // in PlayOn, as the server counts it (float)
+
+  // The soccer rule on self-collisions (SoccerRuleAspect): two of the robot's boxes that overlap
+  // by more than 4 cm freeze both parts' joints for 1 s, and those joints cannot freeze again for
+  // 2 s more. The robot's parts do not collide physically: this rule is all the server has.
+  struct RuleBox {
+    std::size_t body;
+    Vec3f half_extents;
+    std::vector<std::size_t> freezes;   // kJoints indices of the joints it freezes
+    int spared_by_next = -1;            // the box before it in the list that it does not check
+  };
+  std::vector<RuleBox> rule_boxes_;    // in the scene graph's order
+  std::array<float, kJointCount> frozen_at_s_{};  // when each joint was frozen (-1000: not)
+  std::array<bool, kJointCount> frozen_{};
 
   struct FootContact {
     dContactGeom where;
