@@ -49,6 +49,7 @@ add_library(skillforge_kernel STATIC
   src/run_job.cpp
   src/run_recorder.cpp
   src/run_report.cpp
+  src/settings_json.cpp
   src/simulator_comparison.cpp
   src/path_overlay.cpp
   src/svg_chart.cpp
@@ -76,7 +77,7 @@ add_executable(skillforge
   app/command_view.cpp
   app/command_calibrate.cpp
   app/command_compare.cpp
-  app/simulator_option.cpp)
+  app/experiment_options.cpp)
 target_link_libraries(skillforge PRIVATE skillforge_kernel CLI11::CLI11)
 target_compile_options(skillforge PRIVATE ${SKILLFORGE_WARNINGS})
 install(TARGETS skillforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,7 +7,7 @@
 
 #include "calibration.hpp"
 #include "commands.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {

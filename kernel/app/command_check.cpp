@@ -9,7 +9,7 @@
 #include "plan_execution.hpp"
 #include "plan_job.hpp"
 #include "run_job.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 
 namespace skillforge::cli {
 
@@ -29,7 +29,7 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
       optimize = optimize || given.find(key) != nullptr;
     if (optimize) {
       kernel::OptimizeOverrides overrides;
-      overrides.simulator = simulator;
+      overrides.experiment.simulator = simulator;
       kernel::OptimizeJob job(*config, registry, overrides);
       kind = "an optimize config";
     } else if (given.find("domain")) {
@@ -41,7 +41,7 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
         kind = "a plan config, executable";
       }
     } else {
-      kernel::RunJob job(*config, registry, std::nullopt, simulator);
+      kernel::RunJob job(*config, registry, std::nullopt, {simulator, {}});
       kind = "a run config";
     }
     std::cout << *config << ": ok (" << kind << ")\n";

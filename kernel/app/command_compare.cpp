@@ -1,4 +1,4 @@
-// skillforge compare CONFIG --simulator FILE [--simulator FILE2] [--seed N] [--out DIR] [--json]:
+// skillforge compare CONFIG --simulator FILE [--simulator FILE2] [--behaviour FILE] [--seed N] [--out DIR] [--json]:
 // the config's experiments on two simulators, side by side, to see whether a behaviour holds on
 // the other one (the official server) before a match (docs/fidelity.md).
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "path_overlay.hpp"
 #include "simulator_comparison.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 #include "trace_writer.hpp"
 
 namespace skillforge::cli {
@@ -117,7 +117,7 @@ kernel::SimulatorComparison::Hooks outputHooks(const fs::path& dir, const kernel
 void addCompareCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("compare", "Run a run config's experiments on two simulators and compare them side by side");
   struct Args {
-    std::string config, out;
+    std::string config, out, behaviour;
     std::vector<std::string> simulators;
     bool json = false;
     std::uint64_t seed = 0;
@@ -125,6 +125,7 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the run config")->required();
   addSimulatorsOption(*cmd, args->simulators);
+  addBehaviourOption(*cmd, args->behaviour, "compare this behaviour file");
   auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
   cmd->add_option("--out", args->out,
                   "write here: paths.exp<k>.svg (both sides' paths from above), a.exp<k>.csv and b.exp<k>.csv "
@@ -134,7 +135,8 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     std::optional<std::uint64_t> seed_override;
     if (seed->count()) seed_override = args->seed;
-    kernel::SimulatorComparison comparison(args->config, registry, seed_override, args->simulators);
+    kernel::SimulatorComparison comparison(args->config, registry, seed_override, args->simulators,
+                                           behaviourReplacement(args->behaviour));
     const fs::path out = args->out;
     kernel::SimulatorComparison::Hooks hooks;
     if (!out.empty()) {

@@ -11,7 +11,7 @@
 #include "plugin_objects.hpp"
 #include "plugin_selection.hpp"
 #include "recording_fidelity.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 
 namespace skillforge::cli {
 namespace {

@@ -1,4 +1,4 @@
-// skillforge optimize CONFIG [--seed N] [--out DIR]
+// skillforge optimize CONFIG [--seed N] [--out DIR] [--resume DIR] [--simulator FILE] [--behaviour FILE]
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "optimize_job.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 
 namespace skillforge::cli {
 namespace {
@@ -19,7 +19,7 @@ extern "C" void onInterrupt(int) { g_stop = true; }
 void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
   struct Args {
-    std::string config, out, resume, simulator;
+    std::string config, out, resume, simulator, behaviour;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -28,11 +28,12 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
   cmd->add_option("--resume", args->resume, "continue the interrupted run in this directory, from its log");
   addSimulatorOption(*cmd, args->simulator);
+  addBehaviourOption(*cmd, args->behaviour, "start from this behaviour file");
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
     if (seed->count()) overrides.seed = args->seed;
-    overrides.simulator = simulatorReplacement(args->simulator);
+    overrides.experiment = {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour)};
     kernel::OptimizeJob job(args->config, registry, overrides);
     if (!args->resume.empty() && !args->out.empty())
       throw InputError("--resume DIR continues the run in DIR; do not give --out with it");

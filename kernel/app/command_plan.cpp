@@ -14,7 +14,7 @@
 #include "replay_recorder.hpp"
 #include "plan_replay.hpp"
 #include "plan_svg.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {

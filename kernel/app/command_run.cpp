@@ -10,7 +10,7 @@
 #include "replay_recorder.hpp"
 #include "trace_writer.hpp"
 #include "trajectory_plot.hpp"
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 
 namespace skillforge::cli {
 namespace {
@@ -41,7 +41,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config;
     bool json = false;
-    std::string trace, plot, record, simulator;
+    std::string trace, plot, record, simulator, behaviour;
     std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -52,11 +52,13 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--plot", args->plot, "draw the torso's and the ball's paths to this SVG file");
   cmd->add_option("--record", args->record, "record a replay (every body, every cycle) to this file for `skillforge view`");
   addSimulatorOption(*cmd, args->simulator);
+  addBehaviourOption(*cmd, args->behaviour, "run this behaviour file");
   cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     std::optional<std::uint64_t> seed_override;
     if (seed->count()) seed_override = args->seed;
-    kernel::RunJob job(args->config, registry, seed_override, simulatorReplacement(args->simulator));
+    kernel::RunJob job(args->config, registry, seed_override,
+                       {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour)});
     // A simulator that fails leaves its debugging files (a server's log) beside what was asked for.
     for (const std::string* file : {&args->record, &args->trace, &args->plot})
       if (!file->empty()) {

@@ -19,14 +19,16 @@ SettingsSchema ExperimentSetup::schema() {
   };
 }
 
-ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry, const std::optional<Value>& simulator) {
-  simulator_ = selectSimulator(registry, config.at("simulator"), simulator);
+ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registry, const ExperimentOverrides& overrides) {
+  simulator_ = selectSimulator(registry, config.at("simulator"), overrides.simulator);
 
   const Value& behaviour_group = config.at("behaviour");
   const Value* file = behaviour_group.find("file");
   if (!file || !file->is(Value::Type::String))
     throw InputError(behaviour_group.where.describe() + ": 'behaviour' needs file = \"....xml\" (the behaviour to run)");
-  behaviour_file_ = resolveConfigPath(*file);
+  behaviour_file_ = overrides.behaviour ? *overrides.behaviour : resolveConfigPath(*file);
+  if (overrides.behaviour && !std::filesystem::is_regular_file(behaviour_file_))
+    throw InputError(behaviour_file_.string() + ": no such behaviour file (given with --behaviour)");
   skill_ = selectSkillModel(registry, behaviour_group, behaviour_file_);
   const std::string behaviour_path = behaviour_file_.string();
   behaviour_ = makeSkillModel(*skill_.plugin, SkillModelContext{skill_.settings, behaviour_path});

@@ -20,14 +20,20 @@
 
 namespace skillforge::kernel {
 
+// What the command line replaces in a config's experiment, so a shipped config serves without a copy.
+struct ExperimentOverrides {
+  std::optional<Value> simulator;                  // --simulator FILE: its simulator group
+  std::optional<std::filesystem::path> behaviour;  // --behaviour FILE: the behaviour (a run's best.xml, say)
+};
+
 class ExperimentSetup {
  public:
   // The top-level settings it reads; a job's schema includes them.
   static SettingsSchema schema();
 
-  // From a checked config; `simulator` (from --simulator FILE) replaces its simulator group.
+  // From a checked config, with `overrides` replacing its simulator group or its behaviour file.
   // Throws InputError for anything wrong in these groups. No simulator is built.
-  ExperimentSetup(const Settings& config, PluginRegistry& registry, const std::optional<Value>& simulator = std::nullopt);
+  ExperimentSetup(const Settings& config, PluginRegistry& registry, const ExperimentOverrides& overrides = {});
 
   const SkillModel& behaviour() const { return *behaviour_; }
   const std::filesystem::path& behaviourFile() const { return behaviour_file_; }

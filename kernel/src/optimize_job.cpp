@@ -1,4 +1,5 @@
 #include "optimize_job.hpp"
+#include "settings_json.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -23,26 +24,6 @@ std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream) {
 }
 
 constexpr std::uint64_t kDefaultEvaluations = 1000;  // when a config gives no budget at all
-
-nlohmann::ordered_json settingsJson(const Value& v) {
-  switch (v.type()) {
-    case Value::Type::Bool: return v.asBool();
-    case Value::Type::Int: return v.asInt();
-    case Value::Type::Float: return v.asFloat();
-    case Value::Type::String: return v.asString();
-    case Value::Type::List: {
-      nlohmann::ordered_json out = nlohmann::ordered_json::array();
-      for (const auto& item : v.items()) out.push_back(settingsJson(item));
-      return out;
-    }
-    case Value::Type::Group: {
-      nlohmann::ordered_json out = nlohmann::ordered_json::object();
-      for (const auto& [key, value] : v.members()) out[key] = settingsJson(value);
-      return out;
-    }
-  }
-  return nullptr;
-}
 
 nlohmann::ordered_json pluginJson(const SelectedPlugin& selected) {
   const PluginInfo& info = selected.plugin->info();
@@ -125,7 +106,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
     problem_ = std::make_unique<BenchmarkOptimization>(
         applySchema(config.at("problem"), BenchmarkProblem::schema(), "the benchmark problem"), deriveSeed(seed_, 1));
   } else {
-    auto setup = std::make_unique<ExperimentSetup>(config, registry, overrides.simulator);
+    auto setup = std::make_unique<ExperimentSetup>(config, registry, overrides.experiment);
     problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config, registry), deriveSeed(seed_, 1));
   }
   repetitions_ = problem_->repetitions();

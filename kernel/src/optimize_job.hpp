@@ -23,7 +23,7 @@ namespace skillforge::kernel {
 
 struct OptimizeOverrides {
   std::optional<std::uint64_t> seed;  // --seed
-  std::optional<Value> simulator;     // --simulator FILE: its simulator group replaces the config's
+  ExperimentOverrides experiment;     // --simulator FILE, --behaviour FILE (the previous stage's best.xml)
 };
 
 struct RunOptions {

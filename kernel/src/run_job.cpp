@@ -1,6 +1,8 @@
 #include "run_job.hpp"
 
 #include "config_file.hpp"
+#include "optimize_job.hpp"
+#include "thesis_config.hpp"
 #include "skillforge/random.hpp"
 
 namespace skillforge::kernel {
@@ -21,9 +23,13 @@ std::uint64_t RunJob::experimentSeed(std::uint64_t run_seed, std::uint64_t k) {
 }
 
 RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registry,
-               std::optional<std::uint64_t> seed, const std::optional<Value>& simulator) {
-  // Settings only an optimization uses may be in the same file: a run ignores them.
+               std::optional<std::uint64_t> seed, const ExperimentOverrides& overrides) {
+  // Settings only an optimization uses may be in the same file: a run ignores them. An optimize
+  // config written with the thesis's keys runs too (its behaviour, as its optimization starts).
   Settings given = readConfigFile(config_file);
+  if (const Value* plugins = given.find("plugins"); plugins && plugins->is(Value::Type::List))
+    for (const Value& file : plugins->items()) registry.addFile(file);
+  given = readThesisKeys(given, registry, OptimizeJob::schema());
   Settings mine = Value::group();
   mine.where = given.where;
   mine.path = given.path;
@@ -33,8 +39,7 @@ RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registr
       if (spec.key == key) mine.members().emplace_back(key, value);
   const Settings config = applySchema(mine, own, "a run config");
   seed_ = seed ? *seed : static_cast<std::uint64_t>(config.integer("seed"));
-  for (const Value& file : config.at("plugins").items()) registry.addFile(file);
-  setup_ = std::make_unique<ExperimentSetup>(config, registry, simulator);
+  setup_ = std::make_unique<ExperimentSetup>(config, registry, overrides);
 }
 
 std::vector<ExperimentData> RunJob::run(const CycleObserver& observer) const {

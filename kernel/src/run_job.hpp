@@ -16,9 +16,9 @@ class RunJob {
   static SettingsSchema schema();
 
   // Throws InputError for anything wrong in the config or its plugins.
-  // `simulator` (from --simulator FILE) replaces the config's simulator group.
+  // `overrides` (--simulator FILE, --behaviour FILE) replace the config's simulator or behaviour.
   RunJob(const std::filesystem::path& config_file, PluginRegistry& registry, std::optional<std::uint64_t> seed,
-         const std::optional<Value>& simulator = std::nullopt);
+         const ExperimentOverrides& overrides = {});
 
   const ExperimentSetup& setup() const { return *setup_; }
   ExperimentSetup& setup() { return *setup_; }

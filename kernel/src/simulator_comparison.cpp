@@ -1,4 +1,5 @@
 #include "simulator_comparison.hpp"
+#include "settings_json.hpp"
 
 #include <cmath>
 #include <limits>
@@ -61,27 +62,6 @@ Differences meanOf(const std::vector<Differences>& of) {
     m.joint_angle_rms_per_joint_deg[j] = sum / double(of.size());
   }
   return m;
-}
-
-// A simulator's checked settings as JSON, as summary.json gives an optimizer's.
-nlohmann::ordered_json settingsJson(const Value& v) {
-  switch (v.type()) {
-    case Value::Type::Bool: return v.asBool();
-    case Value::Type::Int: return v.asInt();
-    case Value::Type::Float: return v.asFloat();
-    case Value::Type::String: return v.asString();
-    case Value::Type::List: {
-      nlohmann::ordered_json out = nlohmann::ordered_json::array();
-      for (const auto& item : v.items()) out.push_back(settingsJson(item));
-      return out;
-    }
-    case Value::Type::Group: {
-      nlohmann::ordered_json out = nlohmann::ordered_json::object();
-      for (const auto& [key, value] : v.members()) out[key] = settingsJson(value);
-      return out;
-    }
-  }
-  return nullptr;
 }
 
 nlohmann::ordered_json toJson(const ComparedSimulator& s) {
@@ -236,7 +216,8 @@ nlohmann::ordered_json toJson(const ComparisonReport& r) {
 
 SimulatorComparison::SimulatorComparison(const std::filesystem::path& config_file, PluginRegistry& registry,
                                          std::optional<std::uint64_t> seed,
-                                         const std::vector<std::string>& simulator_files)
+                                         const std::vector<std::string>& simulator_files,
+                                         const std::optional<std::filesystem::path>& behaviour)
     : config_(config_file.string()) {
   if (simulator_files.empty() || simulator_files.size() > 2)
     throw InputError("compare needs --simulator FILE (the simulator to set against the config's, e.g. "
@@ -256,8 +237,8 @@ SimulatorComparison::SimulatorComparison(const std::filesystem::path& config_fil
   std::optional<Value> group_a;
   if (simulator_files.size() == 2) group_a = readSimulatorFile(simulator_files.front());
   const Value group_b = readSimulatorFile(simulator_files.back());
-  job_a_ = std::make_unique<RunJob>(config_file, registry, seed, group_a);
-  job_b_ = std::make_unique<RunJob>(config_file, registry, seed, group_b);
+  job_a_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_a, behaviour});
+  job_b_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_b, behaviour});
   a_ = describe(job_a_->setup(), group_a ? simulator_files.front() : config_);
   b_ = describe(job_b_->setup(), simulator_files.back());
 }

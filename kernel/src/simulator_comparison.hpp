@@ -104,9 +104,11 @@ class SimulatorComparison {
  public:
   // `simulator_files`: one FILE (A: the config's own simulator, B: FILE's) or two (A, B). Throws
   // InputError for a config that is not a run config (a plan config, a benchmark problem), for
-  // anything RunJob rejects, and for a FILE without a simulator group.
+  // anything RunJob rejects, and for a FILE without a simulator group. `behaviour` (--behaviour)
+  // replaces the config's behaviour file on both sides.
   SimulatorComparison(const std::filesystem::path& config_file, PluginRegistry& registry,
-                      std::optional<std::uint64_t> seed, const std::vector<std::string>& simulator_files);
+                      std::optional<std::uint64_t> seed, const std::vector<std::string>& simulator_files,
+                      const std::optional<std::filesystem::path>& behaviour = std::nullopt);
   ~SimulatorComparison();
 
   const ComparedSimulator& simulator(Side side) const { return side == Side::A ? a_ : b_; }

@@ -56,6 +56,31 @@ TEST(OptimizeBehaviour, AShortSideKickRunImprovesAndLeavesItsFiles) {
   EXPECT_EQ(runSkillforge("run '" + again + "'").exit_code, 0);
 }
 
+// Stages: a second optimization starts from the first's best.xml (--behaviour), as a run on
+// the official server refines what the embedded simulator found; `run --behaviour` runs it.
+TEST(OptimizeBehaviour, ASecondStageStartsFromTheFirstsBest) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 8;\n"));
+  ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + (dir / "one").string() + "'").exit_code, 0);
+  const fs::path best = dir / "one" / "best.xml";
+  const auto two = runSkillforge("optimize '" + config + "' --behaviour '" + best.string() + "' --out '" +
+                                 (dir / "two").string() + "'");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const auto first = nlohmann::json::parse(readFile(dir / "one" / "summary.json"));
+  const auto second = nlohmann::json::parse(readFile(dir / "two" / "summary.json"));
+  EXPECT_EQ(second["problem"]["file"], fs::absolute(best).lexically_normal().string());
+  // Both starts run the same experiments (same seed): stage two's scores otherwise, from stage one's best.
+  ASSERT_GT(first["best"]["fitness"].get<double>(), first["initial_fitness"].get<double>());
+  EXPECT_NE(second["initial_fitness"].get<double>(), first["initial_fitness"].get<double>());
+
+  const auto ran = runSkillforge("run '" + config + "' --json --behaviour '" + best.string() + "'");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const auto hand_made = runSkillforge("run '" + config + "' --json");
+  EXPECT_NE(nlohmann::json::parse(ran.out), nlohmann::json::parse(hand_made.out));
+  expectOneLineError(runSkillforge("run '" + config + "' --behaviour '" + (dir / "none.xml").string() + "'"), 2,
+                     {(dir / "none.xml").string() + ": no such behaviour file (given with --behaviour)"});
+}
+
 TEST(OptimizeBehaviour, TheSameSeedGivesTheSameLogWhateverTheThreadCount) {
   const auto dir = testDir();
   const auto one = writeConfig(dir, "one.cfg", sideKickConfig("nMax = 6;\nnumThread = 1;\n"));

@@ -1,8 +1,10 @@
-// `--simulator FILE`, the same on every command that runs a simulator: FILE's `simulator` group
-// replaces the config's, so any shipped config runs on another simulator (the official server)
-// without being copied.
+// The options that replace part of a config's experiment, the same on every command, so a shipped
+// config serves without a copy:
+//   --simulator FILE   FILE's `simulator` group replaces the config's (the official server, say);
+//   --behaviour FILE   FILE replaces the config's behaviour file (a previous stage's best.xml).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,5 +24,11 @@ CLI::Option* addSimulatorsOption(CLI::App& command, std::vector<std::string>& fi
 // FILE's simulator group, or nothing when no FILE was given. Throws InputError (exit 2) when FILE
 // cannot be read or has no simulator group.
 std::optional<Value> simulatorReplacement(const std::string& file);
+
+// Adds --behaviour to `command`; `what` says what it does there (run it, start from it).
+CLI::Option* addBehaviourOption(CLI::App& command, std::string& file, const std::string& what);
+
+// The behaviour file given, or nothing.
+std::optional<std::filesystem::path> behaviourReplacement(const std::string& file);
 
 }  // namespace skillforge::cli

@@ -1,4 +1,4 @@
-#include "simulator_option.hpp"
+#include "experiment_options.hpp"
 
 #include "plugin_selection.hpp"
 
@@ -22,6 +22,16 @@ CLI::Option* addSimulatorsOption(CLI::App& command, std::vector<std::string>& fi
 std::optional<Value> simulatorReplacement(const std::string& file) {
   if (file.empty()) return std::nullopt;
   return kernel::readSimulatorFile(file);
+}
+
+CLI::Option* addBehaviourOption(CLI::App& command, std::string& file, const std::string& what) {
+  return command.add_option("--behaviour", file, what + " instead of the config's behaviour file "
+                                                        "(e.g. a previous run's best.xml); the config's skill model settings stay");
+}
+
+std::optional<std::filesystem::path> behaviourReplacement(const std::string& file) {
+  if (file.empty()) return std::nullopt;
+  return std::filesystem::path(file);
 }
 
 }  // namespace skillforge::cli
