@@ -49,6 +49,7 @@ add_library(skillforge_kernel STATIC
   src/run_job.cpp
   src/run_recorder.cpp
   src/run_report.cpp
+  src/run_summary.cpp
   src/settings_json.cpp
   src/simulator_comparison.cpp
   src/path_overlay.cpp

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "experiment_json.hpp"
 #include "run_job.hpp"
+#include "run_summary.hpp"
 #include "replay_recorder.hpp"
 #include "trace_writer.hpp"
 #include "trajectory_plot.hpp"
@@ -92,9 +93,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       else printText(results[k], static_cast<int>(k), std::cout);
     }
     if (args->json) std::cout << all.dump(2) << '\n';
-    else
+    else {
+      if (results.size() > 1) std::cout << kernel::describe(kernel::summarize(results));
       std::cout << std::setprecision(1) << "simulated " << simulated_s << " s in " << wall_s << " s wall ("
                 << (wall_s > 0 ? simulated_s / wall_s : 0) << "x real time)\n";
+    }
     exit_code = any_failed ? 1 : 0;
   });
 }

@@ -1,4 +1,6 @@
 // `skillforge run`, as a user calls it on the shipped configs.
+#include <regex>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
@@ -44,6 +46,30 @@ TEST(RunCommand, WritesTheTraceAndThePicture) {
   const std::string svg = readFile(dir / "paths.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("torso"), std::string::npos);
+}
+
+// Validating a behaviour: numExp experiments end with what they measured together.
+TEST(RunCommand, SeveralExperimentsEndWithTheirSummary) {
+  const auto dir = testDir();
+  const auto noisy = writeConfig(dir, "noisy.cfg", "simulator = { name = \"simbody\"; beamNoise = 0.005; };\n");
+  const auto config = writeConfig(dir, "kick3.cfg",
+                                  "@include \"" + shippedConfig("kicks/side_kick_left.cfg") + "\"\n");
+  const auto r = runSkillforge("run " + config + " --simulator " + noisy + " --seed 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("over "), std::string::npos) << "one experiment needs no summary";
+  const std::string three = readFile(shippedConfig("kicks/side_kick_left.cfg"));
+  const auto config3 = writeConfig(dir, "side3.cfg",
+      std::regex_replace(std::regex_replace(three, std::regex("numExp = 1;"), "numExp = 3;"),
+                         std::regex("\\.\\./\\.\\./behaviors"), std::string(kSourceDir) + "/behaviors"));
+  const auto r3 = runSkillforge("run " + config3 + " --simulator " + noisy);
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r3.out, m, std::regex("over 3 experiments: fell in (\\d+), ball ([0-9.]+) m on average "
+                                                      "\\(([0-9.]+) to ([0-9.]+)\\)")))
+      << r3.out;
+  EXPECT_LE(std::stod(m[3]), std::stod(m[2]));
+  EXPECT_LE(std::stod(m[2]), std::stod(m[4]));
+  EXPECT_GT(std::stod(m[3]), 0.5) << "the hand-made side kick kicks every time";
 }
 
 // --simulator FILE: FILE's simulator group takes the place of the config's, checked as any.
