@@ -68,6 +68,9 @@ SettingsSchema ExperimentProtocol::schema() {
       {"maxBehaviourTime", Value(20.0), "a behaviour still running after this many seconds fails (all its repeats together)", 0.02, 3600},
       {"prepare", Value(""), "a behaviour file run right after the beam to reach the starting pose "
                              "(relative to this config; empty: none)"},
+      listSetting("leadIn", Value::Type::String, {},
+                  "behaviour files, one per experiment in turn (experiment k: file k mod n), run after the wait just "
+                  "before the behaviour, with no pause: what it takes over from, as a plan chains them (walks; \"\": none)"),
       {"controllerGain", Value(20.0), "the joint controller's default kp, 1/s", 0, 1000},
   };
 }
@@ -106,8 +109,8 @@ ExperimentProtocol ExperimentProtocol::fromSettings(const Settings& s) {
   return p;
 }
 
-ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prepare, const ExperimentProtocol& protocol,
-                             std::uint64_t seed, const CycleObserver& observer) {
+ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
+                             const ExperimentProtocol& protocol, std::uint64_t seed, const CycleObserver& observer) {
   ObservedSimulator sim(simulator, observer);
   ExperimentData data;
   JointController controller(protocol.controller);
@@ -123,11 +126,12 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     start_time = sim.perception().time_s;
     controller.reset(sim.perception());
 
-    if (prepare) {
-      prepare->start(sim.perception());
-      for (double t = 0; !prepare->finished() && t < protocol.max_behaviour_s; t += h)
-        sim.step(controller.command(prepare->execute(sim.perception()), sim.perception(), h));
-    }
+    const auto runToItsEnd = [&](Skill& skill) {
+      skill.start(sim.perception());
+      for (double t = 0; !skill.finished() && t < protocol.max_behaviour_s; t += h)
+        sim.step(controller.command(skill.execute(sim.perception()), sim.perception(), h));
+    };
+    if (lead_up.prepare) runToItsEnd(*lead_up.prepare);
     if (protocol.gyro_stabilization) {
       double waited = 0;
       do {
@@ -141,6 +145,10 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prep
     }
     // The ball where it belongs, at rest (or passed), whatever the settling did to it.
     if (protocol.ball_m) sim.placeBall(*protocol.ball_m, protocol.ball_velocity_m_s);
+    if (lead_up.lead_in) {
+      runToItsEnd(*lead_up.lead_in);
+      data.fell = sim.groundTruth().fallen;
+    }
 
     const GroundTruth initial = sim.groundTruth();
     data.stabilization_time_s = sim.perception().time_s - start_time;

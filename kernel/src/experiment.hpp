@@ -61,10 +61,17 @@ inline CycleObserver allOf(std::vector<CycleObserver> observers) {
   };
 }
 
-// Runs one experiment. `prepare` (may be null) is executed right after the beam, before the
-// wait: it brings the robot into the behaviour's starting pose. `seed` seeds the simulator's
-// noise. A simulation error ends the experiment with `failure` set; it does not throw.
-ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, Skill* prepare,
+// The behaviours an experiment runs besides the one it measures (each may be null).
+struct ExperimentLeadUp {
+  Skill* prepare = nullptr;  // right after the beam, before the wait: into the starting pose
+  Skill* lead_in = nullptr;  // after the wait, just before the behaviour, with no pause: what
+                             // the behaviour takes over from (a walk, as a plan chains them)
+};
+
+// Runs one experiment. `seed` seeds the simulator's noise. What is measured starts with the
+// behaviour; a fall during the lead-in counts as a fall. A simulation error ends the experiment
+// with `failure` set; it does not throw.
+ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
                              const ExperimentProtocol& protocol, std::uint64_t seed,
                              const CycleObserver& observer = {});
 

@@ -38,6 +38,9 @@ ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registr
   num_exp_ = static_cast<int>(experiment.integer("numExp"));
   const Value& prepare = experiment.at("prepare");
   if (!prepare.asString().empty()) prepare_ = loadBehaviour(registry, resolveConfigPath(prepare), prepare);
+  for (const Value& lead_in : experiment.at("leadIn").items())  // "": none, straight from the wait
+    lead_ins_.push_back(lead_in.asString().empty() ? LoadedBehaviour{}
+                                                   : loadBehaviour(registry, resolveConfigPath(lead_in), lead_in));
   checkSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, 0, {}});  // bad settings fail before any work
 }
 
@@ -46,16 +49,18 @@ std::unique_ptr<Simulator> ExperimentSetup::makeSimulator(std::uint64_t seed) co
 }
 
 ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
-                                    const CycleObserver& observer) const {
+                                    const CycleObserver& observer, std::uint64_t experiment) const {
   // A simulator whose server crashed or hung mid-experiment restarts it and says so: run the
   // experiment again from the start, same seed, fresh behaviours, so nothing of it is lost.
   constexpr int kAttempts = 3;
   for (int attempt = 1;; ++attempt) {
     const std::unique_ptr<Skill> skill = behaviour_->build(values);
-    std::unique_ptr<Skill> prepare;
+    std::unique_ptr<Skill> prepare, lead_in;
     if (prepare_.model) prepare = prepare_.build();
+    if (!lead_ins_.empty() && lead_ins_[experiment % lead_ins_.size()].model)
+      lead_in = lead_ins_[experiment % lead_ins_.size()].build();
     try {
-      return runExperiment(simulator, *skill, prepare.get(), protocol_, seed, observer);
+      return runExperiment(simulator, *skill, {prepare.get(), lead_in.get()}, protocol_, seed, observer);
     } catch (const SimulatorRestarted& e) {
       {  // whole lines, whichever worker says it
         static std::mutex stderr_lines;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "behaviour_loader.hpp"
 #include "experiment.hpp"
@@ -47,15 +48,17 @@ class ExperimentSetup {
   // Where simulators leave what a user needs to debug a failure (the run directory).
   void setDiagnosticsDir(std::filesystem::path dir) { diagnostics_dir_ = std::move(dir); }
 
-  // Runs one experiment of the behaviour with these parameter values on `simulator`.
+  // Runs one experiment of the behaviour with these parameter values on `simulator`;
+  // `experiment` (its number in a run or an evaluation) picks its lead-in.
   ExperimentData run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
-                     const CycleObserver& observer = {}) const;
+                     const CycleObserver& observer = {}, std::uint64_t experiment = 0) const;
 
  private:
   SelectedPlugin simulator_, skill_;
   std::filesystem::path behaviour_file_, diagnostics_dir_;
   std::unique_ptr<SkillModel> behaviour_;
-  LoadedBehaviour prepare_;  // none: no model
+  LoadedBehaviour prepare_;             // none: no model
+  std::vector<LoadedBehaviour> lead_ins_;  // experiment k takes over from lead_ins_[k mod n]
   ExperimentProtocol protocol_;
   int num_exp_ = 1;
 };

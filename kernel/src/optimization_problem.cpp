@@ -55,7 +55,7 @@ class BehaviourWorker final : public Worker {
       : setup_(setup), simulator_(setup.makeSimulator(noise_seed)), objective_(std::move(objective)),
         noise_seed_(noise_seed) {}
   Evaluation evaluate(const ParameterVector& x, std::uint64_t id) override {
-    const ExperimentData data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id));
+    const ExperimentData data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
     Evaluation e;
     e.data = flatten(data);
     if (!data.failure.empty()) {
@@ -159,7 +159,7 @@ std::optional<Replay> BehaviourOptimization::replayOf(const ParameterVector& x, 
                                                      const std::string& title) const {
   if (!replay_simulator_) replay_simulator_ = setup_->makeSimulator(noise_seed_);
   ReplayRecorder recorder(title);
-  setup_->run(*replay_simulator_, x, itemSeed(noise_seed_, item), recorder.observer());
+  setup_->run(*replay_simulator_, x, itemSeed(noise_seed_, item), recorder.observer(), item);
   return recorder.replay();
 }
 

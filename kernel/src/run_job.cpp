@@ -47,7 +47,8 @@ std::vector<ExperimentData> RunJob::run(const CycleObserver& observer) const {
   const ParameterVector values = initialPoint(setup_->behaviour().parameters());
   std::vector<ExperimentData> out;
   for (int k = 0; k < setup_->experimentsPerEvaluation(); ++k)
-    out.push_back(setup_->run(*simulator, values, experimentSeed(seed_, static_cast<std::uint64_t>(k)), observer));
+    out.push_back(setup_->run(*simulator, values, experimentSeed(seed_, static_cast<std::uint64_t>(k)), observer,
+                              static_cast<std::uint64_t>(k)));
   return out;
 }
 

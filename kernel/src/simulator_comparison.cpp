@@ -255,7 +255,7 @@ void SimulatorComparison::setDiagnosticsDir(const std::filesystem::path& dir) {
 }
 
 ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& simulator, std::uint64_t seed,
-                                     const std::function<CycleObserver()>& more) {
+                                     const std::function<CycleObserver()>& more, std::uint64_t experiment) {
   ExperimentRecording recording;
   CycleObserver observe_more = more ? more() : CycleObserver{};
   double last_time = -std::numeric_limits<double>::infinity();
@@ -276,7 +276,7 @@ ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& si
     recording.truth.push_back(g);
     if (observe_more) observe_more(s, p, g, command);
   };
-  recording.data = setup.run(simulator, initialPoint(setup.behaviour().parameters()), seed, observer);
+  recording.data = setup.run(simulator, initialPoint(setup.behaviour().parameters()), seed, observer, experiment);
   return recording;
 }
 
@@ -297,8 +297,9 @@ ComparisonReport SimulatorComparison::run(const Hooks& hooks) const {
       if (!hooks.observe) return {};
       return [&hooks, side, k] { return hooks.observe(side, k); };
     };
-    const ExperimentRecording a = recordExperiment(job_a_->setup(), *simulator_a, e.seed, observers(Side::A));
-    const ExperimentRecording b = recordExperiment(job_b_->setup(), *simulator_b, e.seed, observers(Side::B));
+    const auto number = static_cast<std::uint64_t>(k);
+    const ExperimentRecording a = recordExperiment(job_a_->setup(), *simulator_a, e.seed, observers(Side::A), number);
+    const ExperimentRecording b = recordExperiment(job_b_->setup(), *simulator_b, e.seed, observers(Side::B), number);
     e.a = a.data;
     e.b = b.data;
     e.cycles_a = a.truth.size();

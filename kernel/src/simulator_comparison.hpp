@@ -68,9 +68,10 @@ Differences compareRecordings(const ExperimentRecording& a, const ExperimentReco
 
 // Runs one experiment of `setup`'s behaviour (its starting parameters) and records every cycle.
 // `more` gives more observers of it, asked again when the experiment starts over (a server
-// replaced mid-experiment): the first attempt's cycles are not the experiment's.
+// replaced mid-experiment): the first attempt's cycles are not the experiment's. `experiment`,
+// its number in the run, picks its lead-in.
 ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& simulator, std::uint64_t seed,
-                                     const std::function<CycleObserver()>& more = {});
+                                     const std::function<CycleObserver()>& more = {}, std::uint64_t experiment = 0);
 
 struct ExperimentComparison {
   int index = 0;

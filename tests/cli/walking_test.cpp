@@ -68,6 +68,31 @@ std::string walkOptimization(const std::string& objective) {
          objective + "\nalgorithm = \"random\";\nbudget = { evaluations = 2; };\n";
 }
 
+// leadIn: experiment k takes over from lead-in k mod n, with no pause, and is measured from there.
+TEST(Walking, ALeadInRunsJustBeforeTheBehaviourAndIsNotMeasured) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  const auto config = writeConfig(dir, "chain.cfg",
+      "behaviour = { file = \"" + src + "/behaviors/walk/FrontS.xml\"; };\n"
+      "experiment = { numExp = 2; repeat = 2; beamBall = [12.0, 9.0]; prepare = \"" + src + "/behaviors/stand.xml\";\n"
+      "  waitBefore = 0.5; waitAfter = 0.5; leadIn = [\"" + src + "/behaviors/walk/FrontF.xml\", \"\"]; };\n");
+  const auto r = runSkillforge("run " + config + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto all = nlohmann::json::parse(r.out);
+  ASSERT_EQ(all.size(), 2u);
+  const auto& after_walk = all[0];
+  const auto& from_standing = all[1];
+  // The fast walk's cycle moved the agent before its measured start; the other started where it stood.
+  EXPECT_GT(after_walk["agent_initial_position_m"]["x"].get<double>() -
+                from_standing["agent_initial_position_m"]["x"].get<double>(), 0.05) << r.out;
+  EXPECT_NEAR(after_walk["behaviour_duration_s"].get<double>(), from_standing["behaviour_duration_s"].get<double>(), 0.021);
+  EXPECT_GT(after_walk["stabilization_time_s"].get<double>(), from_standing["stabilization_time_s"].get<double>());
+  expectOneLineError(runSkillforge("run " + writeConfig(dir, "bad.cfg",
+                         "behaviour = { file = \"" + src + "/behaviors/walk/FrontS.xml\"; };\n"
+                         "experiment = { leadIn = [\"nowhere.xml\"]; };\n")),
+                     2, {(dir / "nowhere.xml").string()});
+}
+
 TEST(WalkObjective, ScoresForwardProgressPerSecondLessDrift) {
   const auto dir = testDir();
   const auto config = writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"forward\"; };"));
