@@ -44,6 +44,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     bool json = false;
     std::string trace, plot, record, simulator, behaviour;
     std::uint64_t seed = 0;
+    int experiments = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the config file")->required();
@@ -54,12 +55,15 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", args->record, "record a replay (every body, every cycle) to this file for `skillforge view`");
   addSimulatorOption(*cmd, args->simulator);
   addBehaviourOption(*cmd, args->behaviour, "run this behaviour file");
-  cmd->callback([args, seed, &exit_code] {
+  auto* experiments = cmd->add_option("--experiments", args->experiments,
+                                      "run N experiments instead of the config's numExp (a validation: 20 with noise)");
+  cmd->callback([args, seed, experiments, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     std::optional<std::uint64_t> seed_override;
     if (seed->count()) seed_override = args->seed;
     kernel::RunJob job(args->config, registry, seed_override,
-                       {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour)});
+                       {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour),
+                        experiments->count() ? std::optional<int>(args->experiments) : std::nullopt});
     // A simulator that fails leaves its debugging files (a server's log) beside what was asked for.
     for (const std::string* file : {&args->record, &args->trace, &args->plot})
       if (!file->empty()) {

@@ -35,7 +35,8 @@ ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registr
 
   const Settings experiment = applySchema(config.at("experiment"), ExperimentProtocol::schema(), "the experiment");
   protocol_ = ExperimentProtocol::fromSettings(experiment);
-  num_exp_ = static_cast<int>(experiment.integer("numExp"));
+  num_exp_ = overrides.experiments ? *overrides.experiments : static_cast<int>(experiment.integer("numExp"));
+  if (num_exp_ < 1) throw InputError("--experiments " + std::to_string(num_exp_) + ": give at least 1");
   const Value& prepare = experiment.at("prepare");
   if (!prepare.asString().empty()) prepare_ = loadBehaviour(registry, resolveConfigPath(prepare), prepare);
   for (const Value& lead_in : experiment.at("leadIn").items())  // "": none, straight from the wait

@@ -25,6 +25,7 @@ namespace skillforge::kernel {
 struct ExperimentOverrides {
   std::optional<Value> simulator;                  // --simulator FILE: its simulator group
   std::optional<std::filesystem::path> behaviour;  // --behaviour FILE: the behaviour (a run's best.xml, say)
+  std::optional<int> experiments;                  // --experiments N: numExp
 };
 
 class ExperimentSetup {

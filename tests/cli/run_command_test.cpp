@@ -57,11 +57,8 @@ TEST(RunCommand, SeveralExperimentsEndWithTheirSummary) {
   const auto r = runSkillforge("run " + config + " --simulator " + noisy + " --seed 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("over "), std::string::npos) << "one experiment needs no summary";
-  const std::string three = readFile(shippedConfig("kicks/side_kick_left.cfg"));
-  const auto config3 = writeConfig(dir, "side3.cfg",
-      std::regex_replace(std::regex_replace(three, std::regex("numExp = 1;"), "numExp = 3;"),
-                         std::regex("\\.\\./\\.\\./behaviors"), std::string(kSourceDir) + "/behaviors"));
-  const auto r3 = runSkillforge("run " + config3 + " --simulator " + noisy);
+  // --experiments N replaces the config's numExp (a validation run on the server: 20 with noise).
+  const auto r3 = runSkillforge("run " + config + " --simulator " + noisy + " --experiments 3");
   ASSERT_EQ(r3.exit_code, 0) << r3.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r3.out, m, std::regex("over 3 experiments: fell in (\\d+), ball ([0-9.]+) m on average "
@@ -70,6 +67,9 @@ TEST(RunCommand, SeveralExperimentsEndWithTheirSummary) {
   EXPECT_LE(std::stod(m[3]), std::stod(m[2]));
   EXPECT_LE(std::stod(m[2]), std::stod(m[4]));
   EXPECT_GT(std::stod(m[3]), 0.5) << "the hand-made side kick kicks every time";
+  const auto none = runSkillforge("run " + config + " --experiments 0");
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_NE(none.err.find("--experiments 0: give at least 1"), std::string::npos) << none.err;
 }
 
 // --simulator FILE: FILE's simulator group takes the place of the config's, checked as any.
