@@ -1,8 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The forward kick as optimized by configs/thesis/forward_kick_cmaes.cfg (CMA-ES, seed 1;
-     docs/results.md), its best.xml: 3.3 m on average over 50 fresh experiments with beam and
-     sensor noise and no fall, against 2.4 m and 40% falls for the hand-made one. The start of
-     the distance kicks, as in the thesis (§3.4.3). -->
+<!-- The optimized forward kick, for the official server (docs/results.md). Seed 1, in stages:
+     configs/thesis/forward_kick_cmaes.cfg (CMA-ES, eq. 3.3) and forward_kick_max_cmaes.cfg on
+     Simbody (behaviors/forward_kick_right_max.xml); on the server's twin
+     (configs/simulation/ode.cfg) configs/thesis/forward_kick_max_noise_free_cmaes.cfg from it
+     (5.00 m), the support leg given moves in the draw-back and the swing
+     (behaviors/forward_kick_right_max_start.xml), and the same config again from there. On rcssserver3d 0.7.3: 5.41 m straight ahead without noise, 6.2 s. With beam
+     noise (1 cm, 2 deg) it misses when the ball stands 2.5 cm farther than meant, so
+     configs/kicks/forward_kick_right_optimized.cfg puts the ball 1 cm nearer (0.16 m). Two more
+     stages under noise on the twin (5 and 20 experiments per candidate) validated shorter than
+     this start and were not taken. Simbody: 3.7 m, no fall. -->
 <behavior name="ForwardKickRight" type="SlotBehavior">
   <slot name="reset" delta="0.3">
     <move id="llj3" angle="20"/>
@@ -18,52 +24,58 @@
     <move id="laj1" angle="-90"/>
     <move id="raj1" angle="-90"/>
   </slot>
-  <slot name="shiftWeight" delta="0.4279801731320057">
-    <move id="llj2" angle="-10.204635858566967"/>
-    <move id="rlj2" angle="-5.423322027590126"/>
-    <move id="llj6" angle="14.887139997246067"/>
-    <move id="rlj6" angle="9.750131248216611"/>
-    <move id="llj3" angle="16.450150083481653"/>
-    <move id="llj4" angle="-25.792095700381118"/>
-    <move id="llj5" angle="6.696183500459954"/>
+  <slot name="shiftWeight" delta="1.2872084184877173">
+    <move id="llj2" angle="8.699809173902027"/>
+    <move id="rlj2" angle="-0.13690357188538904"/>
+    <move id="llj6" angle="15.712083996897789"/>
+    <move id="rlj6" angle="32.12864651326784"/>
+    <move id="llj3" angle="43.37136012117712"/>
+    <move id="llj4" angle="-18.572389724301395"/>
+    <move id="llj5" angle="10.84354939140105"/>
   </slot>
-  <slot name="balance" delta="0.03138472745135268">
-    <move id="laj2" angle="28.536500777975792"/>
-    <move id="raj2" angle="-27.787840867807176"/>
+  <slot name="balance" delta="0.5642931504623638">
+    <move id="laj2" angle="25.864213518693646"/>
+    <move id="raj2" angle="-16.734540486314714"/>
   </slot>
-  <slot name="liftLeg" delta="0.10373452171935152">
-    <move id="rlj3" angle="28.818795972339426"/>
-    <move id="rlj4" angle="-64.07985167349474"/>
-    <move id="rlj5" angle="38.50701240239362"/>
+  <slot name="liftLeg" delta="0.39056050919037677">
+    <move id="rlj3" angle="38.074594729109144"/>
+    <move id="rlj4" angle="-56.57367531127083"/>
+    <move id="rlj5" angle="8.661356053468603"/>
   </slot>
-  <slot name="drawBack" delta="0.295272657001841">
-    <move id="rlj3" angle="-2.5635224235776453"/>
-    <move id="rlj4" angle="-82.26482939541238"/>
-    <move id="rlj5" angle="51.387195342299805"/>
-    <move id="laj1" angle="-57.36559868831922"/>
+  <slot name="drawBack" delta="0.4485369271704851">
+    <move id="rlj3" angle="2.175381683570113"/>
+    <move id="rlj4" angle="-88.83685994204734"/>
+    <move id="rlj5" angle="31.27003314152802"/>
+    <move id="laj1" angle="-33.5301908301442"/>
+    <move id="llj3" angle="15.995498599824817"/>
+    <move id="llj4" angle="-15.447040533724065"/>
+    <move id="llj5" angle="16.8617313470237"/>
   </slot>
-  <slot name="swing" delta="0.05237458854854318">
-    <move id="rlj3" angle="64.37606632327281"/>
-    <move id="rlj4" angle="-30.71174021838831"/>
-    <move id="rlj5" angle="13.93490847863728"/>
-    <move id="laj1" angle="-114.30407164334459"/>
+  <slot name="swing" delta="0.13528464822941774">
+    <move id="rlj3" angle="69.43176409685958"/>
+    <move id="rlj4" angle="-13.486847732104117"/>
+    <move id="rlj5" angle="-11.870784847276855"/>
+    <move id="laj1" angle="-93.05239972386363"/>
+    <move id="llj3" angle="35.32357030138424"/>
+    <move id="llj4" angle="-9.431546752016867"/>
+    <move id="llj5" angle="7.214699319976152"/>
   </slot>
-  <slot name="followThrough" delta="0.21156895499535217">
-    <move id="rlj3" angle="34.504107223851925"/>
-    <move id="rlj4" angle="-12.00241063914813"/>
+  <slot name="followThrough" delta="0.7817041495597266">
+    <move id="rlj3" angle="0.7798475061739341"/>
+    <move id="rlj4" angle="-7.721583986396918"/>
   </slot>
-  <slot name="retract" delta="0.08668613745029002">
-    <move id="rlj3" angle="35.575782909201514"/>
-    <move id="rlj4" angle="-54.36410018414564"/>
-    <move id="rlj5" angle="27.290520017198872"/>
-    <move id="laj1" angle="-82.90659350585273"/>
+  <slot name="retract" delta="1.1988461544555087">
+    <move id="rlj3" angle="28.172476185973398"/>
+    <move id="rlj4" angle="-56.047787943189114"/>
+    <move id="rlj5" angle="-11.301695111902506"/>
+    <move id="laj1" angle="-34.31784359008888"/>
   </slot>
-  <slot name="lower" delta="0.030421222915885948">
-    <move id="rlj3" angle="16.55763760800976"/>
-    <move id="rlj4" angle="-37.74916504739441"/>
-    <move id="rlj5" angle="17.367005586189578"/>
-    <move id="laj2" angle="11.42331696701975"/>
-    <move id="raj2" angle="-16.871107603288433"/>
+  <slot name="lower" delta="0.5344544463848422">
+    <move id="rlj3" angle="-10.936443106723644"/>
+    <move id="rlj4" angle="-27.323147482260254"/>
+    <move id="rlj5" angle="53.498236311635196"/>
+    <move id="laj2" angle="6.835574694576292"/>
+    <move id="raj2" angle="-14.102891277673121"/>
   </slot>
   <slot name="resetEnd" delta="0.5">
     <move id="llj3" angle="20"/>

@@ -99,7 +99,7 @@ const kernel::RunJob& kickJob(const std::string& reset) {
     const fs::path file = fs::temp_directory_path() / ("skillforge_bench_simspark_kick_" + reset + ".cfg");
     const std::string src = SKILLFORGE_SOURCE_DIR;
     std::ofstream(file) << "simulator = { name = \"simspark\"; reset = \"" << reset << "\"; };\n"
-                           "behaviour = { file = \"" << src << "/behaviors/forward_kick_right_optimized.xml\"; };\n"
+                           "behaviour = { file = \"" << src << "/behaviors/forward_kick_right_cmaes.xml\"; };\n"
                            "experiment = { beamBall = [0.17, -0.055]; prepare = \"" << src << "/behaviors/stand.xml\";\n"
                            "  useGyroStabilization = true; waitAfter = 6.0; };\n";
     job = std::make_unique<kernel::RunJob>(file, registry, 1);

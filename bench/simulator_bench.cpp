@@ -35,7 +35,7 @@ std::string config(const std::string& simulator, Motion motion) {
   switch (motion) {
     case Motion::Kick: return text + "behaviour = { file = \"" + src + "/behaviors/forward_kick_right.xml\"; };\n" + kick_experiment;
     case Motion::OptimizedKick:
-      return text + "behaviour = { file = \"" + src + "/behaviors/forward_kick_right_optimized.xml\"; };\n" + kick_experiment;
+      return text + "behaviour = { file = \"" + src + "/behaviors/forward_kick_right_cmaes.xml\"; };\n" + kick_experiment;
     case Motion::Walk:
       return text + "behaviour = { file = \"" + src + "/behaviors/walk/FrontS.xml\"; };\n"
              "experiment = { repeat = 20; prepare = \"" + src + "/behaviors/stand.xml\"; waitBefore = 0.5; waitAfter = 1.0; endWhenStill = false; };\n";
