@@ -41,7 +41,7 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
         kind = "a plan config, executable";
       }
     } else {
-      kernel::RunJob job(*config, registry, std::nullopt, {simulator, {}});
+      kernel::RunJob job(*config, registry, std::nullopt, {simulator, {}, {}});
       kind = "a run config";
     }
     std::cout << *config << ": ok (" << kind << ")\n";

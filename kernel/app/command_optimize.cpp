@@ -33,7 +33,7 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
     if (seed->count()) overrides.seed = args->seed;
-    overrides.experiment = {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour)};
+    overrides.experiment = {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour), {}};
     kernel::OptimizeJob job(args->config, registry, overrides);
     if (!args->resume.empty() && !args->out.empty())
       throw InputError("--resume DIR continues the run in DIR; do not give --out with it");

@@ -126,11 +126,14 @@ void checkType(const Value& value, const SettingSpec& spec) {
   }
   if (value.is(Value::Type::List))
     for (const Value& item : value.items()) {
+      // A list of lists (sequences) takes a plain value as a list of one.
+      const bool sequences = spec.item_type == Value::Type::List;
       const bool item_ok = item.type() == spec.item_type ||
-                           (spec.item_type == Value::Type::Float && item.is(Value::Type::Int));
+                           (spec.item_type == Value::Type::Float && item.is(Value::Type::Int)) ||
+                           (sequences && !item.is(Value::Type::Group));
       if (!item_ok)
         throw InputError(item.where.describe() + ": '" + item.path + "' must be " +
-                         Value::typeName(spec.item_type) + ", not " +
+                         (sequences ? "a value or a list ( ... ) of them" : Value::typeName(spec.item_type)) + ", not " +
                          Value::typeName(item.type()));
     }
 }

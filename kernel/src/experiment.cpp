@@ -46,6 +46,14 @@ class ObservedSimulator {
   const CycleObserver& observer_;
 };
 
+SettingSpec leadInSetting() {
+  return listSetting(
+      "leadIn", Value::Type::List, {},
+      "behaviour files, one per experiment in turn (experiment k: item k mod n), run after the wait just before the "
+      "behaviour, with no pause: what it takes over from, as a plan chains them (walks; \"\": none; an item may be a "
+      "list of files, run in order: a sequence)");
+}
+
 }  // namespace
 
 SettingsSchema ExperimentProtocol::schema() {
@@ -68,9 +76,7 @@ SettingsSchema ExperimentProtocol::schema() {
       {"maxBehaviourTime", Value(20.0), "a behaviour still running after this many seconds fails (all its repeats together)", 0.02, 3600},
       {"prepare", Value(""), "a behaviour file run right after the beam to reach the starting pose "
                              "(relative to this config; empty: none)"},
-      listSetting("leadIn", Value::Type::String, {},
-                  "behaviour files, one per experiment in turn (experiment k: file k mod n), run after the wait just "
-                  "before the behaviour, with no pause: what it takes over from, as a plan chains them (walks; \"\": none)"),
+      leadInSetting(),
       {"controllerGain", Value(20.0), "the joint controller's default kp, 1/s", 0, 1000},
   };
 }
@@ -145,10 +151,11 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const Exper
     }
     // The ball where it belongs, at rest (or passed), whatever the settling did to it.
     if (protocol.ball_m) sim.placeBall(*protocol.ball_m, protocol.ball_velocity_m_s);
-    if (lead_up.lead_in) {
-      runToItsEnd(*lead_up.lead_in);
-      data.fell = sim.groundTruth().fallen;
-    }
+    for (Skill* lead_in : lead_up.lead_in)
+      if (!data.fell) {
+        runToItsEnd(*lead_in);
+        data.fell = sim.groundTruth().fallen;
+      }
 
     const GroundTruth initial = sim.groundTruth();
     data.stabilization_time_s = sim.perception().time_s - start_time;

@@ -64,8 +64,8 @@ inline CycleObserver allOf(std::vector<CycleObserver> observers) {
 // The behaviours an experiment runs besides the one it measures (each may be null).
 struct ExperimentLeadUp {
   Skill* prepare = nullptr;  // right after the beam, before the wait: into the starting pose
-  Skill* lead_in = nullptr;  // after the wait, just before the behaviour, with no pause: what
-                             // the behaviour takes over from (a walk, as a plan chains them)
+  std::vector<Skill*> lead_in;  // after the wait, just before the behaviour, in order, with no
+                                // pause: what the behaviour takes over from (walks, as a plan chains them)
 };
 
 // Runs one experiment. `seed` seeds the simulator's noise. What is measured starts with the

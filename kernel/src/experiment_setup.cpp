@@ -39,9 +39,12 @@ ExperimentSetup::ExperimentSetup(const Settings& config, PluginRegistry& registr
   if (num_exp_ < 1) throw InputError("--experiments " + std::to_string(num_exp_) + ": give at least 1");
   const Value& prepare = experiment.at("prepare");
   if (!prepare.asString().empty()) prepare_ = loadBehaviour(registry, resolveConfigPath(prepare), prepare);
-  for (const Value& lead_in : experiment.at("leadIn").items())  // "": none, straight from the wait
-    lead_ins_.push_back(lead_in.asString().empty() ? LoadedBehaviour{}
-                                                   : loadBehaviour(registry, resolveConfigPath(lead_in), lead_in));
+  for (const Value& item : experiment.at("leadIn").items()) {  // "": none, straight from the wait
+    std::vector<LoadedBehaviour> sequence;
+    for (const Value& lead_in : item.is(Value::Type::List) ? item.items() : Value::Items{item})
+      if (!lead_in.asString().empty()) sequence.push_back(loadBehaviour(registry, resolveConfigPath(lead_in), lead_in));
+    lead_ins_.push_back(std::move(sequence));
+  }
   checkSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, 0, {}});  // bad settings fail before any work
 }
 
@@ -56,12 +59,17 @@ ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector&
   constexpr int kAttempts = 3;
   for (int attempt = 1;; ++attempt) {
     const std::unique_ptr<Skill> skill = behaviour_->build(values);
-    std::unique_ptr<Skill> prepare, lead_in;
+    std::unique_ptr<Skill> prepare;
     if (prepare_.model) prepare = prepare_.build();
-    if (!lead_ins_.empty() && lead_ins_[experiment % lead_ins_.size()].model)
-      lead_in = lead_ins_[experiment % lead_ins_.size()].build();
+    std::vector<std::unique_ptr<Skill>> lead_in;
+    ExperimentLeadUp lead_up{prepare.get(), {}};
+    if (!lead_ins_.empty())
+      for (const LoadedBehaviour& b : lead_ins_[experiment % lead_ins_.size()]) {
+        lead_in.push_back(b.build());
+        lead_up.lead_in.push_back(lead_in.back().get());
+      }
     try {
-      return runExperiment(simulator, *skill, {prepare.get(), lead_in.get()}, protocol_, seed, observer);
+      return runExperiment(simulator, *skill, lead_up, protocol_, seed, observer);
     } catch (const SimulatorRestarted& e) {
       {  // whole lines, whichever worker says it
         static std::mutex stderr_lines;

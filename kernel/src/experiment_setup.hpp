@@ -59,7 +59,7 @@ class ExperimentSetup {
   std::filesystem::path behaviour_file_, diagnostics_dir_;
   std::unique_ptr<SkillModel> behaviour_;
   LoadedBehaviour prepare_;             // none: no model
-  std::vector<LoadedBehaviour> lead_ins_;  // experiment k takes over from lead_ins_[k mod n]
+  std::vector<std::vector<LoadedBehaviour>> lead_ins_;  // experiment k takes over from lead_ins_[k mod n], in order
   ExperimentProtocol protocol_;
   int num_exp_ = 1;
 };

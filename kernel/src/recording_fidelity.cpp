@@ -69,7 +69,7 @@ std::vector<RecordingFidelity> measureRecordings(const std::vector<ServerRecordi
                                                  const std::optional<Value>& simulator) {
   std::vector<RecordingFidelity> out;
   for (const ServerRecording& recording : recordings) {
-    RunJob job(recording.config, registry, std::nullopt, {simulator, {}});
+    RunJob job(recording.config, registry, std::nullopt, {simulator, {}, {}});
     const auto sim = job.setup().makeSimulator(job.seed());
     const ExperimentRecording simulated = recordExperiment(job.setup(), *sim, RunJob::experimentSeed(job.seed(), 0));
     RecordingFidelity r;

@@ -237,8 +237,8 @@ SimulatorComparison::SimulatorComparison(const std::filesystem::path& config_fil
   std::optional<Value> group_a;
   if (simulator_files.size() == 2) group_a = readSimulatorFile(simulator_files.front());
   const Value group_b = readSimulatorFile(simulator_files.back());
-  job_a_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_a, behaviour});
-  job_b_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_b, behaviour});
+  job_a_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_a, behaviour, {}});
+  job_b_ = std::make_unique<RunJob>(config_file, registry, seed, ExperimentOverrides{group_b, behaviour, {}});
   a_ = describe(job_a_->setup(), group_a ? simulator_files.front() : config_);
   b_ = describe(job_b_->setup(), simulator_files.back());
 }

@@ -93,6 +93,30 @@ TEST(Walking, ALeadInRunsJustBeforeTheBehaviourAndIsNotMeasured) {
                      2, {(dir / "nowhere.xml").string()});
 }
 
+// A lead-in may be a sequence, run in order: two fast cycles take the agent further than one.
+TEST(Walking, ALeadInSequenceRunsInOrder) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir, fast = "\"" + src + "/behaviors/walk/FrontF.xml\"";
+  const auto config = writeConfig(dir, "sequence.cfg",
+      "behaviour = { file = \"" + src + "/behaviors/walk/FrontS.xml\"; };\n"
+      "experiment = { numExp = 2; beamBall = [12.0, 9.0]; prepare = \"" + src + "/behaviors/stand.xml\";\n"
+      "  waitBefore = 0.5; waitAfter = 0.5; leadIn = (" + fast + ", [" + fast + ", " + fast + "]); };\n");
+  const auto r = runSkillforge("run " + config + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto all = nlohmann::json::parse(r.out);
+  ASSERT_EQ(all.size(), 2u);
+  const double one = all[0]["agent_initial_position_m"]["x"].get<double>();
+  const double two = all[1]["agent_initial_position_m"]["x"].get<double>();
+  EXPECT_GT(two - one, 0.08) << r.out;  // about 0.15 m a cycle
+  EXPECT_FALSE(all[1]["fell"].get<bool>());
+  // What is not a file or a list of files is one line naming the setting.
+  for (const std::string& bad : {std::string("leadIn = ({ a = 1; });"), std::string("leadIn = ((" + fast + ", 3));")})
+    expectOneLineError(runSkillforge("run " + writeConfig(dir, "bad.cfg",
+                           "behaviour = { file = \"" + src + "/behaviors/walk/FrontS.xml\"; };\n"
+                           "experiment = { " + bad + " };\n")),
+                       2, {"bad.cfg:2", "leadIn"});
+}
+
 TEST(WalkObjective, ScoresForwardProgressPerSecondLessDrift) {
   const auto dir = testDir();
   const auto config = writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"forward\"; };"));
