@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Front (planning domain II): a medium forward walk. One gait cycle (two steps); lengths in cm.
-     Its step time, height, double support, foot spread and gain are FrontF's, so that any two
-     actions chain without a jolt. Tuned by configs/walk/optimize_Front.cfg (docs/walking.md). -->
+<!-- Front (planning domain II): a medium forward walk: FrontF's first server gait with a 2.5 cm step, re-tuned on the twin
+     to be entered from every action (configs/walk/optimize_chained_Front.cfg).
+     Then re-tuned on the twin to be entered from any two actions a plan makes before it
+     (configs/walk/sequenced/optimize_Front.cfg). Server: 0.16 m/s.
+     One gait cycle (two steps); lengths in cm (docs/walking.md). -->
 <behavior name="Front" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.22150760861769794" stepX="2" stepY="0" turn="0" stepHeight="0.962035911619119" sway="0.7831230797198645" hipHeight="17.5836394007325" lean="3.9503378124800763" doubleSupport="29.494499640190764" footSpread="-0.30013203584389125" gain="39.47105739668198" pitchFeedback="0.034684285551670295" rollFeedback="-0.045079495386856745"/>
+  <gait stepTime="0.3419318541727987" stepX="2.5" stepY="0" turn="0" stepHeight="1.855783101753658" sway="1.607714135205731" hipHeight="19.674956732843118" lean="3.3886248781373838" doubleSupport="28.81317743830254" footSpread="2.1390047579449636" gain="39.708104499349545" pitchFeedback="-0.3639441016880498" rollFeedback="0.196959354209226"/>
 </behavior>

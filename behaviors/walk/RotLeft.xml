@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise. One gait cycle (two steps); lengths in cm.
-     Its step time, height, double support, foot spread and gain are FrontF's, so that any two
-     actions chain without a jolt. Tuned by configs/walk/optimize_RotLeft.cfg (docs/walking.md). -->
+<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise: every gait value free, tuned on the server's twin
+     (configs/walk/optimize_RotLeft.cfg with --simulator configs/simulation/ode_beam_noise.cfg). It shuffles (a 0.3 mm
+     lift): with lifted feet the server's feet slip and the turn goes the other way. About 30 deg/s on the server; the sequenced re-tuning (configs/walk/sequenced/optimize_RotLeft.cfg) made it fall more and was not taken.
+     One gait cycle (two steps); lengths in cm (docs/walking.md). -->
 <behavior name="RotLeft" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.22150760861769794" stepX="1.7607306047618076" stepY="0" turn="25.728965669125692" stepHeight="1.095932873807324" sway="1.4004086122364119" hipHeight="17.5836394007325" lean="4.250836663372433" doubleSupport="29.494499640190764" footSpread="-0.30013203584389125" gain="39.47105739668198" pitchFeedback="0.034684285551670295" rollFeedback="-0.045079495386856745"/>
+  <gait stepTime="0.2171727499189261" stepX="0.37980290401037653" stepY="0" turn="25.683194621272612" stepHeight="0.0030091025375498237" sway="0.38992754625901394" hipHeight="16.385688862072488" lean="3.8407162101875008" doubleSupport="29.66869572801636" footSpread="0.3390400836473273" gain="38.01605270571392" pitchFeedback="0.2727265895324672" rollFeedback="0.2756801346063803"/>
 </behavior>

@@ -1,6 +1,7 @@
 // Issue #7: the walking behaviours on Simbody, the calibration of a domain and a plan executed
 // end to end, through the real `skillforge` executable on the shipped files.
 #include <cmath>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -17,11 +18,14 @@ struct Walked {
   bool fell;
 };
 
-// 20 chained runs of a walking behaviour, noise on, seeds 1..3.
-std::vector<Walked> walk(const std::string& action) {
+// 20 chained runs of a walking behaviour, noise on, seeds 1..3: configs/walk/<action>.cfg, with
+// the walk tuned for the server (behaviors/walk/) or the one tuned on Simbody (behaviors/walk/simbody/).
+enum class WalkSet { Server, Simbody };
+std::vector<Walked> walk(const std::string& action, WalkSet set = WalkSet::Simbody) {
   std::vector<Walked> out;
+  const std::string behaviour = set == WalkSet::Simbody ? " --behaviour " + shipped("behaviors/walk/simbody/" + action + ".xml") : "";
   for (int seed = 1; seed <= 3; ++seed) {
-    const auto r = runSkillforge("run " + shipped("configs/walk/" + action + ".cfg") + " --json --seed " + std::to_string(seed));
+    const auto r = runSkillforge("run " + shipped("configs/walk/" + action + ".cfg") + behaviour + " --json --seed " + std::to_string(seed));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     if (r.exit_code != 0) return out;
     const auto d = nlohmann::json::parse(r.out).at(0);
@@ -59,6 +63,19 @@ TEST(Walking, SideWalkLeftGoesLeft) {
     EXPECT_FALSE(w.fell);
     EXPECT_GT(w.left_m_s, 0.15);  // about 0.23
   }
+}
+
+// The walks tuned for the server (they hold there: tests/simspark) still walk on Simbody: none
+// falls in its 20 cycles, and each goes its way.
+TEST(Walking, TheServersWalksWalkOnSimbodyToo) {
+  for (const std::string action : {"FrontS", "Front", "FrontF", "Back", "SideWalkLeft", "SideWalkRight", "RotLeft", "RotRight"})
+    for (const Walked& w : walk(action, WalkSet::Server)) {
+      EXPECT_FALSE(w.fell) << action;
+      if (action == "FrontF") EXPECT_GT(w.forward_m_s, 0.15) << action;  // 0.37 m/s on the server
+      if (action == "Back") EXPECT_LT(w.forward_m_s, -0.05) << action;
+      if (action == "RotLeft") EXPECT_GT(w.turn_deg_s, 20) << action;
+      if (action == "RotRight") EXPECT_LT(w.turn_deg_s, -20) << action;
+    }
 }
 
 std::string walkOptimization(const std::string& objective) {
@@ -145,8 +162,11 @@ TEST(Calibrate, MeasuresEveryActionAndWritesADomainThePlannerReads) {
   const auto r = runSkillforge("calibrate " + shipped("domains/domain_I.cfg") + " --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = readFile(out);
-  // FrontF: previous actions and precondition kept, 0.46 s and about 0.15 m per cycle measured.
-  EXPECT_NE(text.find("(\"FrontF\", [\"Front\", \"FrontF\"], [\"AlignedWBall\"], 0.460, 0.15"), std::string::npos) << text;
+  // FrontF: previous actions and precondition kept, its cycle (0.4 s) and some 0.1 m forward measured.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex("\\(\"FrontF\", \\[\"Front\", \"FrontF\"\\], \\[\"AlignedWBall\"\\], (0\\.4[0-9]+), ([0-9.]+),")))
+      << text;
+  EXPECT_GT(std::stod(m[2]), 0.07);
   EXPECT_NE(text.find("0 falls"), std::string::npos);
   // The calibrated domain plans (its behaviour paths are relative to where it was written).
   std::ofstream(dir / "plan.cfg") << "domain = \"calibrated.cfg\";\nstart = { x = 0.0; y = 0.0; };\n"

@@ -103,6 +103,7 @@ TEST(RealServer, ARunStartsOneServerLeavesNoneAndRecordsEveryBody) {
   EXPECT_LT(r["frames"].at(5)[4 + 22 * 7 + 2].get<double>(), 40);
 }
 
+// The shipped kicks hold on the server (docs/results.md): tuned on its twin, validated there.
 TEST(RealServer, TheOptimizedForwardKickKicksAndRepeatsExactly) {
   REQUIRE_REAL_SERVER();
   const auto dir = testDir();
@@ -110,17 +111,45 @@ TEST(RealServer, TheOptimizedForwardKickKicksAndRepeatsExactly) {
   const std::string command = "run " + shipped("kicks/forward_kick_right_optimized.cfg") + server.option() + " --json";
   const auto first = runSkillforge(command);
   const nlohmann::json kick = firstExperiment(first);
-  EXPECT_GT(kick["ball_displacement_m"]["x"].get<double>(), 2.5) << kick.dump();
+  EXPECT_GT(kick["ball_displacement_m"]["x"].get<double>(), 4.5) << kick.dump();
   EXPECT_FALSE(kick["fell"].get<bool>());
   EXPECT_EQ(runSkillforge(command).out, first.out) << "two fresh servers, the same experiment";
 }
 
-TEST(RealServer, AShippedWalkRunsEndToEnd) {
+TEST(RealServer, TheOptimizedSideKickKicksWithoutFalling) {
+  REQUIRE_REAL_SERVER();
+  const Wrapper server(testDir());
+  const nlohmann::json kick =
+      firstExperiment(runSkillforge("run " + shipped("kicks/side_kick_left_optimized.cfg") + server.option() + " --json"));
+  EXPECT_GT(kick["ball_displacement_m"]["y"].get<double>(), 2.5) << kick.dump();
+  EXPECT_FALSE(kick["fell"].get<bool>());
+}
+
+// The fast walk, 20 cycles from standing, as configs/walk/FrontF.cfg runs it: no fall, and
+// faster than the 0.35 m/s.
+TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
   REQUIRE_REAL_SERVER();
   const auto dir = testDir();
   const Wrapper server(dir);
-  const nlohmann::json walk = firstExperiment(runSkillforge("run " + shipped("walk/Back.cfg") + server.option() + " --json"));
-  EXPECT_LT(walk["agent_displacement_m"]["x"].get<double>(), -1.0) << walk.dump();  // it walks backwards
+  const nlohmann::json walk = firstExperiment(runSkillforge("run " + shipped("walk/FrontF.cfg") + server.option() + " --json"));
+  EXPECT_FALSE(walk["fell"].get<bool>()) << walk.dump();
+  EXPECT_GT(walk["agent_displacement_m"]["x"].get<double>(), 0.35 * walk["behaviour_duration_s"].get<double>()) << walk.dump();
+  EXPECT_EQ(server.running(), 0);
+}
+
+// A thesis plan (experiment 1: 3 m to a point beside the start) walked on the server with the
+// walks tuned for it and the domain calibrated there, replanning after every behaviour: it
+// gets within a metre of the goal. (It does not reach it yet: a plan switches walks every
+// cycle, and one switch in some tens falls; docs/walking.md.)
+TEST(RealServer, APlanIsWalkedTowardTheGoal) {
+  REQUIRE_REAL_SERVER();
+  const Wrapper server(testDir());
+  const auto r = runSkillforge("plan " + shipped("plan_exp1_simspark.cfg") + " --execute --json" + server.option());
+  ASSERT_LE(r.exit_code, 1) << r.err;  // 1: the execution ended without the goal, and says why
+  const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
+  EXPECT_GE(e["behaviours"].get<int>(), 10) << e.dump();
+  EXPECT_EQ(e["replans"].get<int>(), e["behaviours"].get<int>() - 1);
+  EXPECT_LT(e["position_error_m"].get<double>(), 1.0) << e.dump();  // from 3.0 m
   EXPECT_EQ(server.running(), 0);
 }
 

@@ -1,0 +1,7 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Back (planning domain II): a backward walk. One gait cycle (two steps); lengths in cm.
+     Its step time, height, double support, foot spread and gain are FrontF's, so that any two
+     actions chain without a jolt. Tuned by configs/walk/optimize_Back.cfg on Simbody (docs/walking.md; for the server, ../Back.xml). -->
+<behavior name="Back" type="GaitBehavior" cycles="1">
+  <gait stepTime="0.22150760861769794" stepX="-1.5" stepY="0" turn="0" stepHeight="0.5766295870615863" sway="0.8325689030941565" hipHeight="17.5836394007325" lean="3.800136631093996" doubleSupport="29.494499640190764" footSpread="-0.30013203584389125" gain="39.47105739668198" pitchFeedback="0.034684285551670295" rollFeedback="-0.045079495386856745"/>
+</behavior>
