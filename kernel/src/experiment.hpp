@@ -61,7 +61,7 @@ inline CycleObserver allOf(std::vector<CycleObserver> observers) {
   };
 }
 
-// The behaviours an experiment runs besides the one it measures (each may be null).
+// The behaviours an experiment runs besides the one it measures (prepare may be null, lead_in empty).
 struct ExperimentLeadUp {
   Skill* prepare = nullptr;  // right after the beam, before the wait: into the starting pose
   std::vector<Skill*> lead_in;  // after the wait, just before the behaviour, in order, with no
