@@ -74,11 +74,7 @@ OptimizeJob::~OptimizeJob() = default;
 
 OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, const OptimizeOverrides& overrides)
     : config_file_(config_file) {
-  const Settings given = readConfigFile(config_file);
-  // Plugin files first: the thesis keys are read against the plugins' schemas.
-  if (const Value* plugins = given.find("plugins"); plugins && plugins->is(Value::Type::List))
-    for (const Value& file : plugins->items()) registry.addFile(file);
-  const Settings config = applySchema(readThesisKeys(given, registry, schema()), schema(), "an optimize config");
+  const Settings config = applySchema(readJobConfig(config_file, registry, schema()), schema(), "an optimize config");
 
   name_ = config.text("name");
   seed_ = overrides.seed ? *overrides.seed : static_cast<std::uint64_t>(config.integer("seed"));

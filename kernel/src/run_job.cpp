@@ -26,10 +26,7 @@ RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registr
                std::optional<std::uint64_t> seed, const ExperimentOverrides& overrides) {
   // Settings only an optimization uses may be in the same file: a run ignores them. An optimize
   // config written with the thesis's keys runs too (its behaviour, as its optimization starts).
-  Settings given = readConfigFile(config_file);
-  if (const Value* plugins = given.find("plugins"); plugins && plugins->is(Value::Type::List))
-    for (const Value& file : plugins->items()) registry.addFile(file);
-  given = readThesisKeys(given, registry, OptimizeJob::schema());
+  const Settings given = readJobConfig(config_file, registry, OptimizeJob::schema());
   Settings mine = Value::group();
   mine.where = given.where;
   mine.path = given.path;

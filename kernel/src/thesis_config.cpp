@@ -123,4 +123,11 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
   return config;
 }
 
+Settings readJobConfig(const std::filesystem::path& file, PluginRegistry& registry, const SettingsSchema& known) {
+  const Settings given = readConfigFile(file);
+  if (const Value* plugins = given.find("plugins"); plugins && plugins->is(Value::Type::List))
+    for (const Value& plugin : plugins->items()) registry.addFile(plugin);
+  return readThesisKeys(given, registry, known);
+}
+
 }  // namespace skillforge::kernel

@@ -13,6 +13,8 @@
 // A key given both ways is an error naming both lines.
 #pragma once
 
+#include <filesystem>
+
 #include "plugin_registry.hpp"
 #include "skillforge/settings.hpp"
 
@@ -20,5 +22,9 @@ namespace skillforge::kernel {
 
 // `known` are the top-level keys the job itself takes (left where they are).
 Settings readThesisKeys(const Settings& config, PluginRegistry& registry, const SettingsSchema& known);
+
+// Reads a config file, registers the plugin files it lists (the thesis keys are read against the
+// plugins' schemas), and reads its thesis keys. Not yet checked against `known`.
+Settings readJobConfig(const std::filesystem::path& file, PluginRegistry& registry, const SettingsSchema& known);
 
 }  // namespace skillforge::kernel
