@@ -221,6 +221,10 @@ void ServerWorld::makeRobot() {
 
 namespace {
 
+// The rule on self-collisions (SoccerRuleAspect): a joint frozen for 1 s, then free for 2 s
+// before it can be frozen again.
+constexpr float kFrozen_s = 1.0f, kThaw_s = 2.0f;
+
 float dot(const Vec3f& a, const Vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Vec3f cross(const Vec3f& a, const Vec3f& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
@@ -250,7 +254,7 @@ bool overlapBeyond(const Mat4f& t1, const Vec3f& h1, const Mat4f& t2, const Vec3
 }  // namespace
 
 void ServerWorld::analyseSelfCollisions() {
-  constexpr float kTolerance_m = 0.04f, kFrozen_s = 1.0f, kThaw_s = 2.0f;
+  constexpr float kTolerance_m = 0.04f;
   for (std::size_t i = 0; i < rule_boxes_.size(); ++i)
     for (std::size_t k = i + 1; k < rule_boxes_.size(); ++k) {
       if (rule_boxes_[k].spared_by_next == static_cast<int>(i)) continue;
@@ -266,7 +270,6 @@ void ServerWorld::analyseSelfCollisions() {
 }
 
 void ServerWorld::updateSelfCollisions() {
-  constexpr float kFrozen_s = 1.0f, kThaw_s = 2.0f;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     if (frozen_at_s_[j] < 0) continue;
     if (game_time_s_ - frozen_at_s_[j] >= kFrozen_s) frozen_[j] = false;
