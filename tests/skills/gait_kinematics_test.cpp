@@ -28,12 +28,12 @@ TEST(LegKinematics, InverseThenForwardGivesThePlacement) {
         for (double y : {-0.04, 0.0, 0.03})
           for (double z : {-0.19, -0.16})  // within reach: at most 0.22 m from the hip
             for (double yaw : {0.0, 15.0}) {
-              const FootPlacement want{x, y, z, side == Side::Left ? -yaw : yaw};
+              const FootPlacement want{x, y, z, side == Side::Left ? yaw : -yaw};  // toes out
               const FootPlacement got = legForward(side, legInverse(side, want, lean), lean);
               EXPECT_NEAR(got.x_m, want.x_m, 1e-6);
               EXPECT_NEAR(got.y_m, want.y_m, 1e-6);
               EXPECT_NEAR(got.z_m, want.z_m, 1e-6);
-              // Leaning, a rolled leg needs a little outward yaw to keep the sole straight, which
+              // Leaning, a rolled leg needs a little inward yaw to keep the sole straight, which
               // the hip yaw-pitch joint cannot make: the IK leaves it out.
               EXPECT_NEAR(got.yaw_deg, want.yaw_deg, lean == 0 ? 1e-3 : 2.5);
             }
@@ -51,10 +51,14 @@ TEST(LegKinematics, TheLegsMirrorEachOther) {
   EXPECT_NEAR(l[5], -r[5], 1e-6);
 }
 
-TEST(LegKinematics, AToeTurnedOutwardIsLeftOut) {
-  // The hip yaw-pitch joint only turns a toe inward.
+TEST(LegKinematics, AToeTurnedInwardIsLeftOut) {
+  // The hip yaw-pitch joint only turns a toe outward (naoleg.rsg's axis; the server's twin
+  // turns the left foot 22 deg counter-clockwise at llj1 = -30).
+  const LegAngles inward = legInverse(Side::Left, {0, 0, -0.19, -10}, 0);
+  EXPECT_EQ(inward[0], 1);  // as far inward as the joint goes
   const LegAngles outward = legInverse(Side::Left, {0, 0, -0.19, 10}, 0);
-  EXPECT_EQ(outward[0], 1);  // as far outward as the joint goes
+  EXPECT_LT(outward[0], -5);
+  EXPECT_NEAR(legForward(Side::Left, outward, 0).yaw_deg, 10, 1e-6);
 }
 
 TEST(GaitPattern, OneCycleEndsWithTheFeetAtTheirTargetsOnTheGround) {
@@ -81,13 +85,13 @@ TEST(GaitPattern, SideStepsAndTurnsLeadWithTheLegThatCanOpen) {
   EXPECT_FALSE(GaitPattern(p, {}).leftLeads());  // to the right: the right leg opens
   p.step_y_m = 0;
   p.turn_deg = 20;
-  EXPECT_FALSE(GaitPattern(p, {}).leftLeads());  // counter-clockwise: the right toe turns in
+  EXPECT_TRUE(GaitPattern(p, {}).leftLeads());  // counter-clockwise: the left toe turns out
   p.turn_deg = -20;
   const GaitPattern clockwise(p, {});
-  EXPECT_TRUE(clockwise.leftLeads());
+  EXPECT_FALSE(clockwise.leftLeads());
   const FeetPlacement opened = clockwise.at(p.step_time_s);
-  EXPECT_NEAR(opened.left.yaw_deg, -10, 1e-9);
-  EXPECT_NEAR(opened.right.yaw_deg, 10, 1e-9);
+  EXPECT_NEAR(opened.right.yaw_deg, -10, 1e-9);
+  EXPECT_NEAR(opened.left.yaw_deg, 10, 1e-9);
   const FeetPlacement closed = clockwise.at(2 * p.step_time_s);
   EXPECT_NEAR(closed.left.yaw_deg, 0, 1e-9);
   EXPECT_NEAR(closed.right.yaw_deg, 0, 1e-9);

@@ -42,8 +42,9 @@ std::vector<NaoBody> makeBodies() {
     const double s = side;
     const bool left = side > 0;
     auto leg = [&](int k) { return joint(std::string(left ? "llj" : "rlj") + std::to_string(k)); };
-    // Hip yaw-pitch turns about an axis 45 degrees between up and the side (rsg (-1, 0, +-1)/sqrt 2).
-    const V3 hip_yaw_pitch{0, kHalfSqrt2, left ? kHalfSqrt2 : -kHalfSqrt2};
+    // Hip yaw-pitch turns about an axis 45 degrees between down and the side: rsg (-1, 0, -1)/sqrt 2
+    // on the left, (-1, 0, 1)/sqrt 2 on the right. So its -90..1 deg turn a toe outward.
+    const V3 hip_yaw_pitch{0, kHalfSqrt2, left ? -kHalfSqrt2 : kHalfSqrt2};
     const int hip1 = static_cast<int>(b.size());
     const V3 hip{-0.01, 0.055 * s, -0.115};
     b.push_back({left ? "lhip1" : "rhip1", 0, leg(1), 0.09, hip, hip, hip_yaw_pitch, Shape::None, {}, 0.01});

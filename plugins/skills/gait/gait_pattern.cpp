@@ -38,7 +38,7 @@ FootPlacement placementOf(const Planar& p, bool left, double z_m) {
 
 GaitPattern::GaitPattern(const GaitParameters& p, const FeetPlacement& start) : parameters_(p) {
   if (p.step_y_m != 0) left_leads_ = p.step_y_m > 0;
-  else if (p.turn_deg != 0) left_leads_ = p.turn_deg < 0;
+  else if (p.turn_deg != 0) left_leads_ = p.turn_deg > 0;
   else left_leads_ = true;
   FeetPlacement from = start;
   for (int i = 0; i < 2 * p.cycles; ++i) {

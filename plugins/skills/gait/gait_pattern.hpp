@@ -6,7 +6,7 @@
 //   forward:  every step puts the swinging foot stepX ahead of its hip and the other stepX behind
 //             (continuous walking: the body advances 2 * stepX per step once under way);
 //   sideways: the leading leg (on the side of the motion) opens by stepY, the other closes;
-//   turning:  the leading leg (opposite the turn: only toe-in yaw is possible) opens by turn, the
+//   turning:  the leading leg (on the side of the turn: only toe-out yaw is possible) opens by turn, the
 //             other closes.
 #pragma once
 

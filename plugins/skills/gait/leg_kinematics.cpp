@@ -23,7 +23,7 @@ const Vector3d kPitchAxis{0, -1, 0};
 const Vector3d kRollAxis{1, 0, 0};
 Vector3d hipYawPitchAxis(Side side) {
   const double c = std::sqrt(0.5);
-  return {0, c, side == Side::Left ? c : -c};
+  return {0, c, side == Side::Left ? -c : c};  // rsg (-1, 0, -+1)/sqrt 2 (naoleg.rsg's lj1_axis)
 }
 
 Matrix3d rotation(const Vector3d& axis, double angle_rad) { return AngleAxisd(angle_rad, axis).toRotationMatrix(); }
@@ -76,8 +76,8 @@ LegAngles legInverse(Side side, const FootPlacement& foot, double lean_deg) {
   const Vector3d ankle = lean.transpose() * Vector3d(foot.x_m, foot.y_m, foot.z_m);
   const Matrix3d sole = lean.transpose() * rotation(Vector3d::UnitZ(), rad(foot.yaw_deg));
 
-  // The hip yaw-pitch joint (-90..1 deg) turns the toe inward only: the left foot clockwise,
-  // the right one counter-clockwise. Bisect for the angle that leaves no yaw to the other five
+  // The hip yaw-pitch joint (-90..1 deg) turns the toe outward only: the left foot
+  // counter-clockwise, the right one clockwise. Bisect for the angle that leaves no yaw to the other five
   // joints (the residual is monotonic in it); a yaw it cannot make takes the nearest end.
   auto residual = [&](double angle) { return solveBelow(side, angle, ankle, sole).residual_yaw_rad; };
   double lo = kHipYawPitchMin_deg, hi = kHipYawPitchMax_deg;
