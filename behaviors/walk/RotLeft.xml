@@ -1,8 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise: every gait value free, tuned on the server's twin
-     (configs/walk/optimize_RotLeft.cfg with --simulator configs/simulation/ode_beam_noise.cfg). It shuffles (a 0.3 mm
-     lift): with lifted feet the server's feet slip and the turn goes the other way. About 30 deg/s on the server; the sequenced re-tuning (configs/walk/sequenced/optimize_RotLeft.cfg) made it fall more and was not taken.
+<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise, with lifted feet. Made after the hip yaw-pitch
+     axis was corrected (the joint turns a toe outward, not inward; docs/walking.md): Front's gait with a 3 mm step,
+     a 30 deg turn and a 1 cm lift, optimized on the server's twin with beam noise (configs/walk/optimize_RotLeft.cfg
+     --simulator configs/simulation/ode_beam_noise.cfg, 1,200 evaluations, 7 min). Twin: 45 deg/s, 0 falls in 20 x 20 cycles.
      One gait cycle (two steps); lengths in cm (docs/walking.md). -->
 <behavior name="RotLeft" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.2171727499189261" stepX="0.37980290401037653" stepY="0" turn="25.683194621272612" stepHeight="0.0030091025375498237" sway="0.38992754625901394" hipHeight="16.385688862072488" lean="3.8407162101875008" doubleSupport="29.66869572801636" footSpread="0.3390400836473273" gain="38.01605270571392" pitchFeedback="0.2727265895324672" rollFeedback="0.2756801346063803"/>
+  <gait stepTime="0.3708619213382867" stepX="0.3324731848417556" stepY="0" turn="29.85295937496399" stepHeight="1.2124894019258812" sway="1.4002959146547678" hipHeight="19.495164680376636" lean="2.395241275217913" doubleSupport="28.69843762871399" footSpread="0.15293122974679108" gain="39.77574341198167" pitchFeedback="-0.15662634127638175" rollFeedback="0.26849737029835563"/>
 </behavior>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- RotRight (planning domain II): a turn on the spot, clockwise: RotLeft mirrored (turn negated); its own optimization
-     fell in 2 of 4 validation experiments, and the sequenced re-tuning made it fall more. About 27 deg/s on the server.
+<!-- RotRight (planning domain II): a turn on the spot, clockwise: RotLeft mirrored (turn negated; the gait mirrors the
+     legs, and the feedback's signs hold for the mirrored motion).
      One gait cycle (two steps); lengths in cm (docs/walking.md). -->
 <behavior name="RotRight" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.2171727499189261" stepX="0.37980290401037653" stepY="0" turn="-25.683194621272612" stepHeight="0.0030091025375498237" sway="0.38992754625901394" hipHeight="16.385688862072488" lean="3.8407162101875008" doubleSupport="29.66869572801636" footSpread="0.3390400836473273" gain="38.01605270571392" pitchFeedback="0.2727265895324672" rollFeedback="0.2756801346063803"/>
+  <gait stepTime="0.3708619213382867" stepX="0.3324731848417556" stepY="0" turn="-29.85295937496399" stepHeight="1.2124894019258812" sway="1.4002959146547678" hipHeight="19.495164680376636" lean="2.395241275217913" doubleSupport="28.69843762871399" footSpread="0.15293122974679108" gain="39.77574341198167" pitchFeedback="-0.15662634127638175" rollFeedback="0.26849737029835563"/>
 </behavior>

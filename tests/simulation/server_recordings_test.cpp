@@ -56,7 +56,7 @@ TEST(ServerRecordings, TheTwinHoldsOnEveryValidationRecording) {
     if (r.kind != kernel::RecordingKind::Walk) continue;
     const auto micro = writeConfig(testDir(), "micro_" + r.name + ".cfg", "simulator = { name = \"ode\"; beamNoise = 0.000001; };\n");
     const auto run = runSkillforge("run '" + validation[i].config.string() + "' --simulator '" + micro +
-                                   "' --experiments 8 --json");
+                                   "' --experiments 24 --json");
     ASSERT_LE(run.exit_code, 1) << run.err;
     bool fell_too = false;
     double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9, turn_lo = 1e9, turn_hi = -1e9;

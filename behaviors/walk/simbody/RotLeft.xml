@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise. One gait cycle (two steps); lengths in cm.
-     Its step time, height, double support, foot spread and gain are FrontF's, so that any two
-     actions chain without a jolt. Tuned by configs/walk/optimize_RotLeft.cfg on Simbody (docs/walking.md; for the server, ../RotLeft.xml). -->
+<!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise, for Simbody. One gait cycle (two steps); lengths in cm.
+     Re-tuned after the hip yaw-pitch axis was corrected (the joint turns a toe outward; docs/walking.md), from the
+     server's RotLeft, by configs/walk/optimize_RotLeft.cfg on Simbody (1,200 evaluations, 68 s): about 150-165 deg/s on
+     Simbody with 5 cm lifts, a turn Simbody's floor allows and the server's twin does not (it falls there; for the
+     server, ../RotLeft.xml). -->
 <behavior name="RotLeft" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.22150760861769794" stepX="1.7607306047618076" stepY="0" turn="25.728965669125692" stepHeight="1.095932873807324" sway="1.4004086122364119" hipHeight="17.5836394007325" lean="4.250836663372433" doubleSupport="29.494499640190764" footSpread="-0.30013203584389125" gain="39.47105739668198" pitchFeedback="0.034684285551670295" rollFeedback="-0.045079495386856745"/>
+  <gait stepTime="0.160371742269726" stepX="1.1640495315908175" stepY="0" turn="33.54120482547749" stepHeight="5.313308825586709" sway="1.7661225507935183" hipHeight="18.662211841904412" lean="-0.6965445271813939" doubleSupport="28.99252512140705" footSpread="0.4366553132835665" gain="39.38817404560026" pitchFeedback="1.7300693107634684" rollFeedback="-1.4227504554091253"/>
 </behavior>
