@@ -1,4 +1,4 @@
-// skillforge plan CONFIG [--json] [--out DIR] [--execute] [--record FILE]: plan a behaviour
+// skillforge plan CONFIG [--json] [--out DIR] [--execute [--seed N]] [--record FILE]: plan a behaviour
 // sequence, print it and draw it; with --execute, run it on the simulator, replanning.
 #include <filesystem>
 #include <fstream>
@@ -40,6 +40,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config, out, record, simulator;
     bool json = false, execute = false;
+    std::uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the plan config")->required();
@@ -50,7 +51,9 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", args->record,
                   "record a replay for `skillforge view`: the predicted poses, or with --execute the simulation");
   addSimulatorOption(*cmd, args->simulator)->needs(cmd->get_option("--execute"));
-  cmd->callback([args, &exit_code] {
+  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed (the execution's noise)")
+                   ->needs(cmd->get_option("--execute"));
+  cmd->callback([args, seed, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::PlanJob job(args->config, registry);
     // An execution's behaviours and simulator are checked before anything is written.
@@ -75,7 +78,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     }
     kernel::ReplayRecorder recorder(title + ", executed");
     const kernel::ExecutionOutcome run =
-        executor->execute(job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
+        executor->execute(seed->count() ? args->seed : job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(1) << "executed in " << run.duration_s << " s, " << run.executed.size()
             << " behaviours, " << run.replans << " replans, final error " << std::setprecision(2) << run.position_error_m
