@@ -22,9 +22,12 @@ TEST(NaoModel, EveryJointMovesExactlyOneBodyWithAUnitAxis) {
 TEST(NaoModel, HipYawPitchTurnsAboutItsFortyFiveDegreeAxis) {
   const NaoBody& left = naoBodies()[bodyOfJoint(*jointIndex("llj1"))];
   const NaoBody& right = naoBodies()[bodyOfJoint(*jointIndex("rlj1"))];
+  // naoleg.rsg's lj1_axis (-0.7071, 0, -+0.7071) in the robot frame: down and to the side, so the
+  // joint's -90..1 deg turn a toe outward.
   EXPECT_NEAR(left.axis.y, std::sqrt(0.5), 1e-9);
-  EXPECT_NEAR(left.axis.z, std::sqrt(0.5), 1e-9);
-  EXPECT_NEAR(right.axis.z, -std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(left.axis.z, -std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(right.axis.y, std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(right.axis.z, std::sqrt(0.5), 1e-9);
 }
 
 TEST(NaoModel, StandingStraightTheSoleIsWhereSimSparkPutsIt) {

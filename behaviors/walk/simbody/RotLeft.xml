@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- RotLeft (planning domain II): a turn on the spot, counter-clockwise, for Simbody. One gait cycle (two steps); lengths in cm.
-     Re-tuned after the hip yaw-pitch axis was corrected (the joint turns a toe outward; docs/walking.md), from the
-     server's RotLeft, by configs/walk/optimize_RotLeft.cfg on Simbody (1,200 evaluations, 68 s): about 150-165 deg/s on
-     Simbody with 5 cm lifts, a turn Simbody's floor allows and the server's twin does not (it falls there; for the
-     server, ../RotLeft.xml). -->
+     Re-tuned after the hip yaw-pitch axis was corrected (the joint turns a toe outward; docs/walking.md): from the turn
+     tuned before it, by configs/walk/optimize_RotLeft.cfg's objective on Simbody with FrontF's step time, lift, double
+     support, foot spread and gain fixed (1,200 evaluations, about a minute), then re-tuned to be entered from any two
+     actions a plan makes before it (configs/walk/sequenced/optimize_RotLeft.cfg on the Simbody set and simulator, 200
+     evaluations), then its turn scaled by 0.65 by hand: the optimum's 35 deg per cycle left the agent too coarse a
+     heading to line up with the ball for FrontF (plans took 1-4 s longer); 23 deg per cycle, about 49 deg/s.
+     For the server, ../RotLeft.xml. -->
 <behavior name="RotLeft" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.160371742269726" stepX="1.1640495315908175" stepY="0" turn="33.54120482547749" stepHeight="5.313308825586709" sway="1.7661225507935183" hipHeight="18.662211841904412" lean="-0.6965445271813939" doubleSupport="28.99252512140705" footSpread="0.4366553132835665" gain="39.38817404560026" pitchFeedback="1.7300693107634684" rollFeedback="-1.4227504554091253"/>
+  <gait stepTime="0.23965916216403524" stepX="1.1755177431538124" stepY="0" turn="16.482184147448557" stepHeight="1.6031333629854025" sway="1.3353918071343953" hipHeight="16.76549407578534" lean="1.5742943369353812" doubleSupport="29.237030101263244" footSpread="-0.11348928149483412" gain="38.250749421565104" pitchFeedback="0.5690871028718538" rollFeedback="1.8587740523633043"/>
 </behavior>

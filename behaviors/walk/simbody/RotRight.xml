@@ -1,8 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- RotRight (planning domain II): a turn on the spot, clockwise, for Simbody. One gait cycle (two steps); lengths in cm.
-     Re-tuned after the hip yaw-pitch axis was corrected (docs/walking.md), from the server's RotRight, by
-     configs/walk/optimize_RotRight.cfg on Simbody (1,200 evaluations, about a minute); RotLeft.xml here mirrored
-     fell in 8 of 10 runs. For the server, ../RotRight.xml. -->
+     Re-tuned after the hip yaw-pitch axis was corrected (the joint turns a toe outward; docs/walking.md): from the turn
+     tuned before it, by configs/walk/optimize_RotRight.cfg's objective on Simbody with FrontF's step time, lift, double
+     support, foot spread and gain fixed (1,200 evaluations, about a minute), then re-tuned to be entered from any two
+     actions a plan makes before it (configs/walk/sequenced/optimize_RotRight.cfg on the Simbody set and simulator, 200
+     evaluations), then its turn scaled by 0.65 by hand: the optimum's 35 deg per cycle left the agent too coarse a
+     heading to line up with the ball for FrontF (plans took 1-4 s longer); 23 deg per cycle, about 52 deg/s.
+     For the server, ../RotRight.xml. -->
 <behavior name="RotRight" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.192867742157167" stepX="0.6409293711678435" stepY="0" turn="-30.687535364632698" stepHeight="1.007064762896603" sway="1.1945443989212616" hipHeight="18.838181471312957" lean="4.5038446022373115" doubleSupport="30.142301139988113" footSpread="1.5877374540560867" gain="40.65630087278705" pitchFeedback="-1.3986174146629546" rollFeedback="-0.8629075750937724"/>
+  <gait stepTime="0.22936817833483442" stepX="1.055115791716148" stepY="0" turn="-17.746859289215564" stepHeight="1.7498055081784463" sway="0.9790574642064466" hipHeight="18.353712089777048" lean="4.458496072781719" doubleSupport="29.559488884572716" footSpread="-0.8091440859075257" gain="40.00791241481527" pitchFeedback="-0.31448248721065897" rollFeedback="-0.14991108646652207"/>
 </behavior>
