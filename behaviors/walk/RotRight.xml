@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- RotRight (planning domain II): a turn on the spot, clockwise: RotLeft mirrored (turn negated; the gait mirrors the
-     legs, and the feedback's signs hold for the mirrored motion).
-     One gait cycle (two steps); lengths in cm (docs/walking.md). -->
+<!-- RotRight (planning domain II): a turn on the spot, clockwise, with lifted feet. RotLeft.xml's second optimum
+     mirrored with its turn at -41 deg (8 of 20 twin runs of 20 cycles fell mirrored: the robot is not quite
+     symmetric), then optimized with the turn fixed (configs/walk/optimize_RotRight.cfg on the server's twin with beam
+     noise, 1,200 evaluations, 7 min): 0 of 20 fall on the twin at 62 deg/s; on the server 66 deg/s without noise,
+     66-70 with. One gait cycle (two steps); lengths in cm (docs/walking.md). -->
 <behavior name="RotRight" type="GaitBehavior" cycles="1">
-  <gait stepTime="0.3708619213382867" stepX="0.3324731848417556" stepY="0" turn="-29.85295937496399" stepHeight="1.2124894019258812" sway="1.4002959146547678" hipHeight="19.495164680376636" lean="2.395241275217913" doubleSupport="28.69843762871399" footSpread="0.15293122974679108" gain="39.77574341198167" pitchFeedback="-0.15662634127638175" rollFeedback="0.26849737029835563"/>
+  <gait stepTime="0.30407786533497405" stepX="-0.8071386275009206" stepY="0" turn="-41" stepHeight="0.8479388825010632" sway="1.021529318073058" hipHeight="20.21221096310571" lean="2.602405066906639" doubleSupport="27.934896334873866" footSpread="0.06488428115852563" gain="39.08591467229074" pitchFeedback="-0.6405188178197425" rollFeedback="-0.10352065769874286"/>
 </behavior>

@@ -139,19 +139,20 @@ TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
 
 // A thesis plan (experiment 1: 3 m to a point beside the start) walked on the server with the
 // walks tuned for it and the domain calibrated there, replanning after every behaviour: it
-// ends nearer the goal than it started. (It does not reach it yet: a plan switches walks every
-// cycle, and one switch in some tens falls; on the twin with beam noise experiment 1 reaches the
-// goal in 4 of 6 runs, and the server's one noise-free run falls after 11 behaviours, 2.6 m
-// short; docs/walking.md.)
-TEST(RealServer, APlanIsWalkedTowardTheGoal) {
+// reaches the goal without a fall (32 s, 54 behaviours). Not every plan does yet: experiments 3-5
+// fall on the way, and on the twin with beam noise experiment 1 reaches it in 5 of 6 runs
+// (docs/walking.md).
+TEST(RealServer, APlanIsWalkedToTheGoal) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
   const auto r = runSkillforge("plan " + shipped("plan_exp1_simspark.cfg") + " --execute --json" + server.option());
-  ASSERT_LE(r.exit_code, 1) << r.err;  // 1: the execution ended without the goal, and says why
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
   EXPECT_GE(e["behaviours"].get<int>(), 10) << e.dump();
   EXPECT_EQ(e["replans"].get<int>(), e["behaviours"].get<int>() - 1);
-  EXPECT_LT(e["position_error_m"].get<double>(), 2.9) << e.dump();  // from 3.0 m
+  EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
+  EXPECT_FALSE(e["fell"].get<bool>()) << e.dump();
+  EXPECT_LE(e["position_error_m"].get<double>(), 0.2) << e.dump();  // the config's tolerance
   EXPECT_EQ(server.running(), 0);
 }
 
