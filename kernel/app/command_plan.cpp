@@ -78,7 +78,8 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     }
     kernel::ReplayRecorder recorder(title + ", executed");
     const kernel::ExecutionOutcome run =
-        executor->execute(seed->count() ? args->seed : job.seed(), args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
+        executor->execute(seed->count() ? args->seed : job.seed(),
+                          args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(1) << "executed in " << run.duration_s << " s, " << run.executed.size()
             << " behaviours, " << run.replans << " replans, final error " << std::setprecision(2) << run.position_error_m

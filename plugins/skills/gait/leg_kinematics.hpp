@@ -29,7 +29,7 @@ struct FootPlacement {
 using LegAngles = std::array<double, 6>;
 
 // The angles that put the foot there; a target out of reach is pulled in along the hip-ankle
-// line, and a yaw the hip yaw-pitch joint cannot make (a toe turned outward) is left out.
+// line, and a yaw the hip yaw-pitch joint cannot make (a toe turned inward) is left out.
 LegAngles legInverse(Side side, const FootPlacement& foot, double lean_deg);
 
 // Where these angles put the foot (the inverse of legInverse within the reachable set).
