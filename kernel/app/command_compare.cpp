@@ -120,22 +120,20 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
     std::string config, out, behaviour;
     std::vector<std::string> simulators;
     bool json = false;
-    std::uint64_t seed = 0;
+    std::optional<std::uint64_t> seed;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the run config")->required();
   addSimulatorsOption(*cmd, args->simulators);
   addBehaviourOption(*cmd, args->behaviour, "compare this behaviour file");
-  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
+  addSeedOption(*cmd, args->seed);
   cmd->add_option("--out", args->out,
                   "write here: paths.exp<k>.svg (both sides' paths from above), a.exp<k>.csv and b.exp<k>.csv "
                   "(every cycle, as run --trace writes it) and report.json");
   cmd->add_flag("--json", args->json, "print the report as one JSON object");
-  cmd->callback([args, seed, &exit_code] {
+  cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
-    std::optional<std::uint64_t> seed_override;
-    if (seed->count()) seed_override = args->seed;
-    kernel::SimulatorComparison comparison(args->config, registry, seed_override, args->simulators,
+    kernel::SimulatorComparison comparison(args->config, registry, args->seed, args->simulators,
                                            behaviourReplacement(args->behaviour));
     const fs::path out = args->out;
     kernel::SimulatorComparison::Hooks hooks;

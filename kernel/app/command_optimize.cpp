@@ -20,19 +20,19 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
   struct Args {
     std::string config, out, resume, simulator, behaviour;
-    std::uint64_t seed = 0;
+    std::optional<std::uint64_t> seed;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the config file")->required();
-  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
+  addSeedOption(*cmd, args->seed);
   cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
   cmd->add_option("--resume", args->resume, "continue the interrupted run in this directory, from its log");
   addSimulatorOption(*cmd, args->simulator);
   addBehaviourOption(*cmd, args->behaviour, "start from this behaviour file");
-  cmd->callback([args, seed, &exit_code] {
+  cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
-    if (seed->count()) overrides.seed = args->seed;
+    overrides.seed = args->seed;
     overrides.experiment = {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour), {}};
     kernel::OptimizeJob job(args->config, registry, overrides);
     if (!args->resume.empty() && !args->out.empty())

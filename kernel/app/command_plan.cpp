@@ -40,7 +40,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config, out, record, simulator;
     bool json = false, execute = false;
-    std::uint64_t seed = 0;
+    std::optional<std::uint64_t> seed;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the plan config")->required();
@@ -51,9 +51,9 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", args->record,
                   "record a replay for `skillforge view`: the predicted poses, or with --execute the simulation");
   addSimulatorOption(*cmd, args->simulator)->needs(cmd->get_option("--execute"));
-  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed (the execution's noise)")
-                   ->needs(cmd->get_option("--execute"));
-  cmd->callback([args, seed, &exit_code] {
+  addSeedOption(*cmd, args->seed, "override the config's seed (the execution's noise)")
+      ->needs(cmd->get_option("--execute"));
+  cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::PlanJob job(args->config, registry);
     // An execution's behaviours and simulator are checked before anything is written.
@@ -78,7 +78,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     }
     kernel::ReplayRecorder recorder(title + ", executed");
     const kernel::ExecutionOutcome run =
-        executor->execute(seed->count() ? args->seed : job.seed(),
+        executor->execute(args->seed.value_or(job.seed()),
                           args->record.empty() ? kernel::CycleObserver{} : recorder.observer(), dir.string());
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(1) << "executed in " << run.duration_s << " s, " << run.executed.size()

@@ -43,13 +43,13 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     std::string config;
     bool json = false;
     std::string trace, plot, record, simulator, behaviour;
-    std::uint64_t seed = 0;
+    std::optional<std::uint64_t> seed;
     int experiments = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the config file")->required();
   cmd->add_flag("--json", args->json, "print one JSON object per experiment, in an array");
-  auto* seed = cmd->add_option("--seed", args->seed, "override the config's seed");
+  addSeedOption(*cmd, args->seed);
   cmd->add_option("--trace", args->trace, "write every simulated cycle to this CSV file");
   cmd->add_option("--plot", args->plot, "draw the torso's and the ball's paths to this SVG file");
   cmd->add_option("--record", args->record, "record a replay (every body, every cycle) to this file for `skillforge view`");
@@ -57,11 +57,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   addBehaviourOption(*cmd, args->behaviour, "run this behaviour file");
   auto* experiments = cmd->add_option("--experiments", args->experiments,
                                       "run N experiments instead of the config's numExp (a validation: 20 with noise)");
-  cmd->callback([args, seed, experiments, &exit_code] {
+  cmd->callback([args, experiments, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
-    std::optional<std::uint64_t> seed_override;
-    if (seed->count()) seed_override = args->seed;
-    kernel::RunJob job(args->config, registry, seed_override,
+    kernel::RunJob job(args->config, registry, args->seed,
                        {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour),
                         experiments->count() ? std::optional<int>(args->experiments) : std::nullopt});
     // A simulator that fails leaves its debugging files (a server's log) beside what was asked for.

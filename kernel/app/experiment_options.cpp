@@ -34,4 +34,8 @@ std::optional<std::filesystem::path> behaviourReplacement(const std::string& fil
   return std::filesystem::path(file);
 }
 
+CLI::Option* addSeedOption(CLI::App& command, std::optional<std::uint64_t>& seed, const std::string& help) {
+  return command.add_option_function<std::uint64_t>("--seed", [&seed](const std::uint64_t& n) { seed = n; }, help);
+}
+
 }  // namespace skillforge::cli

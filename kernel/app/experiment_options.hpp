@@ -1,9 +1,11 @@
 // The options that replace part of a config's experiment, the same on every command, so a shipped
 // config serves without a copy:
 //   --simulator FILE   FILE's `simulator` group replaces the config's (the official server, say);
-//   --behaviour FILE   FILE replaces the config's behaviour file (a previous stage's best.xml).
+//   --behaviour FILE   FILE replaces the config's behaviour file (a previous stage's best.xml);
+//   --seed N           N replaces the config's seed.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -30,5 +32,9 @@ CLI::Option* addBehaviourOption(CLI::App& command, std::string& file, const std:
 
 // The behaviour file given, or nothing.
 std::optional<std::filesystem::path> behaviourReplacement(const std::string& file);
+
+// Adds --seed to `command`: `seed` receives N, and stays empty when it is not given.
+CLI::Option* addSeedOption(CLI::App& command, std::optional<std::uint64_t>& seed,
+                           const std::string& help = "override the config's seed");
 
 }  // namespace skillforge::cli
