@@ -21,7 +21,10 @@ SettingsSchema PlanExecutor::schema() {
       {"simulator", Value::group(), "the simulator: { name = \"simbody\"; its settings } (default: simbody)"},
       {"prepare", Value(""), "a behaviour run right after the beam (relative to this config; empty: none)"},
       {"waitBefore", Value(0.5), "seconds to stand after it, before the first plan", 0, 60},
-      {"replan", Value("behaviour"), "plan again after every \"behaviour\", or every \"cycle\" (the thesis)"},
+      {"replan", Value("behaviour"),
+       "plan again after every \"behaviour\", every \"cycle\" (the thesis), or on \"deviation\" from the plan's poses"},
+      {"replanPosition", Value(0.1), "with replan = \"deviation\": plan again when the agent is this far (m) from where the plan put it", 0, 100},
+      {"replanOrientation", Value(15.0), "with replan = \"deviation\": ... or its heading this far (deg) from the plan's", 0, 180},
       {"maxTime", Value(180.0), "give up after this many simulated seconds", 0.02, 3600},
       {"controllerGain", Value(20.0), "the joint controller's default kp, 1/s", 0, 1000},
   };
@@ -32,9 +35,12 @@ PlanExecutor::PlanExecutor(const PlanJob& job, PluginRegistry& registry, const s
   const Settings s = applySchema(job.execution(), schema(), "the execution");
   simulator_ = selectSimulator(registry, s.at("simulator"), simulator);
   const Value& replan = s.at("replan");
-  if (replan.asString() != "behaviour" && replan.asString() != "cycle")
-    throw InputError(replan.where.describe() + ": 'replan' must be \"behaviour\" or \"cycle\"");
+  if (replan.asString() != "behaviour" && replan.asString() != "cycle" && replan.asString() != "deviation")
+    throw InputError(replan.where.describe() + ": 'replan' must be \"behaviour\", \"cycle\" or \"deviation\"");
   replan_every_cycle_ = replan.asString() == "cycle";
+  replan_on_deviation_ = replan.asString() == "deviation";
+  replan_position_m_ = s.real("replanPosition");
+  replan_orientation_deg_ = s.real("replanOrientation");
   max_time_s_ = s.real("maxTime");
   wait_before_s_ = s.real("waitBefore");
   controller_.kp = s.real("controllerGain");
@@ -71,6 +77,8 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
   std::optional<std::size_t> previous = spec.start_previous;
   std::string running;  // the behaviour the sequence runs now
   int plans = 0;
+  PlanOutcome plan;           // the plan being followed
+  std::size_t plan_step = 0;  // its actions run so far
 
   // Plans from where the agent is; the first action, or nothing at the goal or when stuck.
   const auto planFromHere = [&](const PlanPose& here, std::optional<std::size_t> doing) {
@@ -122,19 +130,29 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
           out.reached_goal = true;
           break;
         }
-        const PlanOutcome plan = planFromHere(here, previous);
+        // Keep to the plan while the agent is where it said (replan = "deviation"): a plan made
+        // afresh from a pose a little off may start otherwise (a turn the other way, say),
+        // and every change of walk is a chance to fall.
+        const bool on_course = replan_on_deviation_ && plan_step > 0 && plan_step < plan.actions.size() &&
+                               std::hypot(here.x_m - plan.poses[plan_step].x_m, here.y_m - plan.poses[plan_step].y_m) <=
+                                   replan_position_m_ &&
+                               headingDifference(here.theta_deg, plan.poses[plan_step].theta_deg) <= replan_orientation_deg_;
+        if (!on_course) {
+          plan = planFromHere(here, previous);
+          plan_step = 0;
+        }
         if (plan.actions.empty()) {
           out.failure = "the planner finds no action that brings the agent nearer to the goal";
           break;
         }
         std::vector<std::unique_ptr<Skill>> next;
-        next.push_back(behaviours_.at(plan.actions.front()).build());
+        next.push_back(behaviours_.at(plan.actions[plan_step]).build());
         sequence.replace(std::move(next));
-        running = plan.actions.front();
+        running = plan.actions[plan_step++];
         out.executed.push_back(running);
       } else if (replan_every_cycle_) {
-        const PlanOutcome plan = planFromHere(here, job_.domain().index(running));
-        if (!plan.actions.empty() && plan.actions.front() != running) sequence.stop();
+        const PlanOutcome again = planFromHere(here, job_.domain().index(running));
+        if (!again.actions.empty() && again.actions.front() != running) sequence.stop();
       }
       step(controller.command(sequence.execute(sim->perception()), sim->perception(), h));
     }

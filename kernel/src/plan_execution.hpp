@@ -6,7 +6,7 @@
 //   execution = {
 //     simulator = { name = "simbody"; mode = "fast"; };
 //     prepare = "../behaviors/stand.xml";   # run after the beam
-//     replan = "behaviour";                 # or "cycle"
+//     replan = "behaviour";                 # or "cycle", or "deviation" (replanPosition, replanOrientation)
 //     maxTime = 180.0;                      # simulated seconds
 //   };
 #pragma once
@@ -57,7 +57,8 @@ class PlanExecutor {
   SelectedPlugin simulator_;
   std::map<std::string, LoadedBehaviour> behaviours_;
   LoadedBehaviour prepare_;
-  bool replan_every_cycle_ = false;
+  bool replan_every_cycle_ = false, replan_on_deviation_ = false;
+  double replan_position_m_ = 0.1, replan_orientation_deg_ = 15;
   double max_time_s_ = 180, wait_before_s_ = 0.5;
   JointControllerDefaults controller_;
 };

@@ -37,6 +37,7 @@ SettingsSchema PlanJob::schema() {
       listSetting("obstacles", Value::Type::List, {}, "obstacle centres: ( [x, y], ... )"),
       {"obstacleRadius", Value(1.0), "how far an obstacle penalizes states, m (eq. 4.7's r)", 0.01, 100},
       {"obstacleWeight", Value(1.0), "the penalty's weight against the normalized time", 0, 1e6},
+      {"switchCost", Value(0.0), "seconds a change of action costs on top of its time (a change of walk is where walks fall)", 0, 1e3},
       {"heuristic", Value("time"), "\"time\" (never overestimates: A* plans are the cheapest) or \"thesis\" (eq. 4.5-4.6)"},
       {"seed", Value(1), "the seed of an execution's noise (--execute)", 0},
       {"execution", Value::group(), "how `plan --execute` runs the plan: { simulator; prepare; replan; maxTime; }"},
@@ -106,6 +107,7 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
   }
   spec_.obstacle_radius_m = config.real("obstacleRadius");
   spec_.obstacle_weight = config.real("obstacleWeight");
+  spec_.switch_cost_s = config.real("switchCost");
   const Value& heuristic = config.at("heuristic");
   if (heuristic.asString() == "time") spec_.heuristic = PlanHeuristic::Time;
   else if (heuristic.asString() == "thesis") spec_.heuristic = PlanHeuristic::Thesis;

@@ -79,7 +79,8 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
                         (last >= 0 && std::find(a.previous.begin(), a.previous.end(), std::size_t(last)) != a.previous.end()));
     auto it = std::find(classes.begin(), classes.end(), follows);
     if (it == classes.end()) it = classes.insert(classes.end(), follows);
-    follow_class_.push_back(it - classes.begin());
+    // With a switch cost the cost of what follows depends on the last action itself.
+    follow_class_.push_back(spec.switch_cost_s > 0 ? last + 1 : it - classes.begin());
   }
 }
 
@@ -123,7 +124,8 @@ void PlanningProblem::successors(StateId id, std::vector<Successor>& out) {
     next.ball.x_m += a.ball_dx_m * c - a.ball_dy_m * sn;
     next.ball.y_m += a.ball_dx_m * sn + a.ball_dy_m * c;
     next.last_action = static_cast<std::int32_t>(k);
-    const double cost = normalizedCost(a.time_s, reference_time_s_) +
+    const bool switches = s.last_action >= 0 && static_cast<std::size_t>(s.last_action) != k;
+    const double cost = normalizedCost(a.time_s + (switches ? spec_.switch_cost_s : 0.0), reference_time_s_) +
                         spec_.obstacle_weight *
                             obstaclesPenalty({next.agent.x_m, next.agent.y_m}, spec_.obstacles, spec_.obstacle_radius_m);
     states_.push_back(next);

@@ -38,6 +38,10 @@ struct PlanningSpec {
   double ball_tolerance_m = 0.2;
   std::vector<PlanPoint> obstacles;
   double obstacle_radius_m = 1.0, obstacle_weight = 1.0;
+  // Seconds added to an action that differs from the one before it: a change of walk is where
+  // walks fall (on the server's twin 2% of the changes fell, 0.5% of the repeats), so a plan
+  // may pay a little time for fewer of them. Never lowers a cost, so A*'s plans stay the cheapest.
+  double switch_cost_s = 0;
   PlanHeuristic heuristic = PlanHeuristic::Time;
   // State identity for the search: 0 = half the tolerances.
   double key_position_m = 0, key_orientation_deg = 0;

@@ -2,6 +2,7 @@
 // end to end, through the real `skillforge` executable on the shipped files.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <regex>
 #include <vector>
 
@@ -199,6 +200,28 @@ TEST(PlanExecution, Experiment1ReachesTheGoalOnSimbody) {
   EXPECT_NE(readFile(dir / "exp1.replay.json").find("\"plan\""), std::string::npos);
 }
 
+// replan = "deviation": the agent keeps to its plan while it stands within replanPosition and
+// replanOrientation of the pose the plan predicted, and plans again only when it does not. On
+// the noisy Simbody walks experiment 1 then plans a few times instead of after all its ~25
+// behaviours, and still reaches the goal.
+TEST(PlanExecution, ReplanningOnDeviationKeepsToThePlanWhileOnCourse) {
+  const auto dir = testDir();
+  std::string config = readFile(std::string(kSourceDir) + "/configs/plan_exp1_simbody.cfg");
+  for (std::size_t at; (at = config.find("\"../")) != std::string::npos;)
+    config.replace(at, 4, "\"" + std::string(kSourceDir) + "/");
+  const std::string every_behaviour = "replan = \"behaviour\";";
+  ASSERT_NE(config.find(every_behaviour), std::string::npos);
+  config.replace(config.find(every_behaviour), every_behaviour.size(), "replan = \"deviation\"; replanPosition = 0.1;");
+  std::ofstream(dir / "plan.cfg") << config;
+  const auto r = runSkillforge("plan '" + (dir / "plan.cfg").string() + "' --execute --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto e = nlohmann::json::parse(r.out).at("execution");
+  EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
+  EXPECT_FALSE(e["fell"].get<bool>());
+  EXPECT_GE(e["behaviours"].get<int>(), 15);
+  EXPECT_LT(e["replans"].get<int>(), e["behaviours"].get<int>() / 2) << e.dump();
+}
+
 // The issue's bar for the thesis's experiments (table 4.3), each executed on Simbody with the
 // calibrated domains: at the goal within 0.25 m and 15 degrees, no fall, the agent's centre at
 // least 0.3 m from every obstacle's, and faster than the thesis's executed durations. An
@@ -252,7 +275,7 @@ TEST(PlanExecution, CheckReadsTheExecutionGroup) {
                                      "start = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n"
                                      "execution = { replan = \"sometimes\"; };\n";
   expectOneLineError(runSkillforge("check '" + (dir / "plan.cfg").string() + "'"), 2,
-                     {"plan.cfg:4", "'replan' must be \"behaviour\" or \"cycle\""});
+                     {"plan.cfg:4", "'replan' must be \"behaviour\", \"cycle\" or \"deviation\""});
   std::ofstream(dir / "plan2.cfg") << "domain = \"" << src << "/domains/domain_I_simbody.cfg\";\n"
                                       "start = { x = 0.0; y = 0.0; };\ngoal = { x = 1.0; y = 0.0; };\n"
                                       "execution = { maxTme = 10.0; };\n";

@@ -125,6 +125,42 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple(PlanPose{-0.16, 0.12, -16.0}, std::vector<PlanPoint>{}),
                       std::make_tuple(PlanPose{0.4, 0.0, 0.0}, std::vector<PlanPoint>{{0.2, 0.05}})));
 
+// switchCost: a change of action costs that many seconds more. A*'s plan is still the cheapest
+// (the heuristic never counts a switch), and it changes action no more often than without.
+TEST(PlanningSwitchCost, AStarStaysCheapestAndChangesActionLess) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  const PlanningDomain domain = PlanningDomain::read(domainFile("domain_II.cfg"));
+  const auto changes = [](const SearchResult& r) {
+    int n = 0;
+    for (std::size_t i = 1; i < r.actions.size(); ++i) n += r.actions[i] != r.actions[i - 1];
+    return n;
+  };
+  int fewer = 0;
+  for (const PlanPose goal : {PlanPose{0.3, 0.24, 32.0}, PlanPose{0.4, -0.24, -16.0}, PlanPose{-0.16, 0.24, 16.0}}) {
+    PlanningSpec spec;
+    spec.start = {0, 0, 0};
+    spec.ball = {5, 0};
+    spec.goal = goal;
+    spec.position_tolerance_m = 0.05;
+    spec.orientation_tolerance_deg = 5;
+    spec.key_position_m = 1e-4;
+    spec.key_orientation_deg = 1e-3;
+    SearchLimits limits;
+    limits.max_expansions = 2000000;
+    limits.max_time_s = 60;
+    PlanningProblem plain(domain, spec);
+    const SearchResult without = searchPlugin(registry, "astar")->solve(plain, limits);
+    spec.switch_cost_s = 2.0;
+    PlanningProblem for_astar(domain, spec), for_ucs(domain, spec);
+    const SearchResult with = searchPlugin(registry, "astar")->solve(for_astar, limits);
+    ASSERT_TRUE(without.reached_goal && with.reached_goal);
+    EXPECT_NEAR(with.cost, uniformCostSearch(for_ucs), 1e-9);
+    EXPECT_LE(changes(with), changes(without));
+    fewer += changes(with) < changes(without);
+  }
+  EXPECT_GE(fewer, 1);  // on these goals it matters at least once
+}
+
 class ThesisExperiments : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
 
 TEST_P(ThesisExperiments, PlansRespectPreviousActionsAndPreconditionsAndReachTheGoal) {
