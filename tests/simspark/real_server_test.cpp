@@ -138,10 +138,10 @@ TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
 }
 
 // A thesis plan (experiment 1: 3 m to a point beside the start) walked on the server with the
-// walks tuned for it and the domain calibrated there, replanning after every behaviour: it
-// reaches the goal without a fall (32 s, 54 behaviours). Not every plan does yet: experiments 3-5
-// fall on the way, and on the twin with beam noise experiment 1 reaches it in 5 of 6 runs
-// (docs/walking.md).
+// walks tuned for it and the domain calibrated there, keeping to the plan while on course
+// (replan = "deviation"): it reaches the goal without a fall (23 s, 40 behaviours, 9 replans). Not every
+// plan does yet: experiments 2-4 fall on the way; with beam noise experiment 1 reached the goal in
+// 6 of 6 runs on the server (docs/walking.md).
 TEST(RealServer, APlanIsWalkedToTheGoal) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
@@ -149,7 +149,7 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
   EXPECT_GE(e["behaviours"].get<int>(), 10) << e.dump();
-  EXPECT_EQ(e["replans"].get<int>(), e["behaviours"].get<int>() - 1);
+  EXPECT_LT(e["replans"].get<int>(), e["behaviours"].get<int>() - 1) << e.dump();  // it kept to a plan a while
   EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
   EXPECT_FALSE(e["fell"].get<bool>()) << e.dump();
   EXPECT_LE(e["position_error_m"].get<double>(), 0.2) << e.dump();  // the config's tolerance
