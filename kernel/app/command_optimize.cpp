@@ -1,4 +1,4 @@
-// skillforge optimize CONFIG [--seed N] [--out DIR] [--resume DIR] [--simulator FILE] [--behaviour FILE]
+// skillforge optimize CONFIG [--seed N] [--out DIR] [--resume DIR] [--budget N] [--simulator FILE] [--behaviour FILE]
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -20,19 +20,24 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("optimize", "Run an optimization and write its run directory");
   struct Args {
     std::string config, out, resume, simulator, behaviour;
-    std::optional<std::uint64_t> seed;
+    std::optional<std::uint64_t> seed, budget;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("CONFIG", args->config, "the config file")->required();
   addSeedOption(*cmd, args->seed);
   cmd->add_option("--out", args->out, "the run directory (default: <output>/<name>/seed<N>-<time>)");
-  cmd->add_option("--resume", args->resume, "continue the interrupted run in this directory, from its log");
+  cmd->add_option("--resume", args->resume,
+                  "continue the interrupted run in this directory, from its log (refused when an input changed)");
+  cmd->add_option("--budget", args->budget,
+                  "stop after this many evaluations instead of the config's budget (with --resume: go on longer)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 53));
   addSimulatorOption(*cmd, args->simulator);
   addBehaviourOption(*cmd, args->behaviour, "start from this behaviour file");
   cmd->callback([args, &exit_code] {
     kernel::PluginRegistry registry(kernel::PluginRegistry::defaultSearchPath());
     kernel::OptimizeOverrides overrides;
     overrides.seed = args->seed;
+    overrides.evaluations = args->budget;
     overrides.experiment = {simulatorReplacement(args->simulator), behaviourReplacement(args->behaviour), {}};
     kernel::OptimizeJob job(args->config, registry, overrides);
     if (!args->resume.empty() && !args->out.empty())

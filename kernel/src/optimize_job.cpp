@@ -88,6 +88,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
   max_evaluations_ = static_cast<std::uint64_t>(budget.integer("evaluations"));
   max_iterations_ = static_cast<std::uint64_t>(budget.integer("iterations"));
   if (config.at("budget").members().empty()) max_evaluations_ = kDefaultEvaluations;
+  if (overrides.evaluations) max_evaluations_ = *overrides.evaluations, budget_given_ = true;
   if (max_evaluations_ == 0 && max_iterations_ == 0)
     throw InputError(config.at("budget").where.describe() +
                      ": the budget has no limit; set budget.evaluations or budget.iterations (thesis: nMax)");
@@ -116,6 +117,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
   optimizer_ = makeOptimizer(*algorithm_.plugin,
                              OptimizerContext{algorithm_.settings, problem_->space(), deriveSeed(seed_, 0)});
   executor_instance_ = makeExecutor(*executor_.plugin, ExecutorContext{executor_.settings});
+  inputs_ = runInputs(config, overrides.experiment, seed_, registry);
 }
 
 fs::path OptimizeJob::defaultRunDirectory() const {
@@ -214,6 +216,10 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
 
   RunRecorder recorder = options.resume ? RunRecorder::resume(run_dir, problem_->space())
                                         : RunRecorder(run_dir, problem_->space());
+  if (!options.resume) writeRunInputs(run_dir, inputs_);
+  else if (!checkRunInputs(run_dir, inputs_, budget_given_ ? "budget." : ""))
+    log << "note: " << (run_dir / "inputs.json").string()
+        << " is missing (a run of an older SkillForge): its config, files and plugins cannot be checked\n";
   const auto started = std::chrono::steady_clock::now();
 
   nlohmann::ordered_json summary = {

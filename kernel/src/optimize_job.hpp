@@ -15,6 +15,7 @@
 #include "optimization_problem.hpp"
 #include "plugin_registry.hpp"
 #include "plugin_selection.hpp"
+#include "run_inputs.hpp"
 #include "run_recorder.hpp"
 #include "skillforge/executor.hpp"
 #include "skillforge/optimizer.hpp"
@@ -23,6 +24,7 @@ namespace skillforge::kernel {
 
 struct OptimizeOverrides {
   std::optional<std::uint64_t> seed;  // --seed
+  std::optional<std::uint64_t> evaluations;  // --budget N: budget.evaluations, and a resume may change it
   ExperimentOverrides experiment;     // --simulator FILE, --behaviour FILE (the previous stage's best.xml)
 };
 
@@ -81,6 +83,8 @@ class OptimizeJob {
   int repetitions_ = 1;  // work items per candidate (numExp)
   std::uint64_t validation_experiments_ = 0;
   std::string repetitions_note_;
+  RunInputs inputs_;  // what the results depend on (inputs.json; --resume checks it)
+  bool budget_given_ = false;  // --budget: a resume may have another budget than the run began with
 };
 
 }  // namespace skillforge::kernel

@@ -85,10 +85,10 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
     PlanningSpec now = spec;
     now.start = here;
     now.start_previous = doing;
-    const PlanOutcome plan = job_.plan(now);
-    if (plans++ == 0) out.first_plan = plan;
-    out.planning_time_ms += plan.planning_time_ms;
-    return plan;
+    const PlanOutcome made = job_.plan(now);
+    if (plans++ == 0) out.first_plan = made;
+    out.planning_time_ms += made.planning_time_ms;
+    return made;
   };
   const auto atGoal = [&](const PlanPose& p) {
     return std::hypot(p.x_m - spec.goal.x_m, p.y_m - spec.goal.y_m) <= spec.position_tolerance_m &&

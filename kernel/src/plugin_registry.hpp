@@ -47,6 +47,8 @@ class PluginRegistry {
   std::vector<std::string> namesOf(PluginKind kind) const;
 
   const std::vector<std::filesystem::path>& searchPath() const { return search_path_; }
+  // The plugins loaded so far (by get() and addFile()), in no particular order.
+  const std::deque<PluginLibrary>& loaded() const { return loaded_; }
 
  private:
   std::vector<std::filesystem::path> candidateFiles() const;

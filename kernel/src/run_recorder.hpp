@@ -2,6 +2,7 @@
 //   log.csv       every evaluation as it arrives: iteration, fitness, best so far, parameters,
 //                 what each experiment measured. It is also the run's journal: `--resume`
 //                 replays it (nothing is lost if the run stops)
+//   inputs.json   what the results depend on (run_inputs.hpp): --resume refuses a change
 //   summary.json  what was run and the best result
 //   fitness.svg   fitness per iteration: each evaluation and the best so far (thesis fig. 3.7)
 #pragma once

@@ -129,12 +129,53 @@ TEST(OptimizeBehaviour, AKilledRunResumesToTheSameEnd) {
   EXPECT_EQ(a["best"], b["best"]);
 }
 
-TEST(OptimizeBehaviour, ResumingWithAnotherSeedIsRefused) {
+// The run directory's inputs.json records what the results depend on; a resume with anything
+// different is refused with exit 2, naming what changed, and the run's files are left as they were.
+TEST(OptimizeBehaviour, ResumingWithAChangedInputIsRefusedNamingIt) {
   const auto dir = testDir();
-  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 3;\n"));
-  ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'").exit_code, 0);
-  const auto r = runSkillforge("optimize '" + config + "' --seed 99 --resume '" + (dir / "run").string() + "'");
-  expectOneLineError(r, 2, {"log.csv: evaluation 1 is not what this config and seed ask now"});  // 0 is the start
+  const std::string src = kSourceDir;
+  fs::copy_file(src + "/behaviors/side_kick_left.xml", dir / "kick.xml");
+  writeLua(dir, "function objective(exp)\n  return exp.ball_displacement_m.y\nend\n");
+  const std::string base = "name = \"side\";\nseed = 4;\nbehavior = \"kick.xml\";\nslots = [\"strike\"];\n"
+                           "objectiveScript = \"objective.lua\";\nalgorithm = \"hcr\";\nnMax = 3;\nwaitAfter = 1.0;\n"
+                           "beamBall = [0.03, 0.16];\nexperiment = { prepare = \"" + src + "/behaviors/stand.xml\"; };\n";
+  const auto config = writeConfig(dir, "side.cfg", base + "numExp = 2;\n");
+  const fs::path run = dir / "run";
+  ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + run.string() + "'").exit_code, 0);
+  ASSERT_TRUE(fs::exists(run / "inputs.json"));
+  const std::string log = readFile(run / "log.csv");
+  const auto resume = [&](const std::string& extra) {
+    return runSkillforge("optimize '" + config + "' --resume '" + run.string() + "'" + extra);
+  };
+  EXPECT_EQ(resume("").exit_code, 0);  // the same inputs: it finishes as it was
+
+  expectOneLineError(resume(" --seed 99"), 2, {"inputs.json: the run was started with other inputs", "seed in force: 4 -> 99"});
+  writeConfig(dir, "side.cfg", base + "numExp = 5;\n");
+  expectOneLineError(resume(""), 2, {"inputs.json", "numExp: 2 -> 5"});
+  writeConfig(dir, "side.cfg", base + "numExp = 2;\n");
+  std::ofstream(dir / "objective.lua", std::ios::app) << "-- another objective\n";
+  expectOneLineError(resume(""), 2, {"inputs.json", "objectiveScript: the file's content changed"});
+  writeLua(dir, "function objective(exp)\n  return exp.ball_displacement_m.y\nend\n");
+  std::ofstream(dir / "kick.xml", std::ios::app) << "<!-- edited -->\n";
+  expectOneLineError(resume(""), 2, {"inputs.json", "behaviour.file: the file's content changed"});
+  EXPECT_EQ(readFile(run / "log.csv"), log);  // nothing of the run was touched
+}
+
+// A longer budget is refused unless asked for with --budget; then the resumed run ends as an
+// uninterrupted run of that budget does, byte for byte.
+TEST(OptimizeBehaviour, ALongerBudgetIsGivenExplicitly) {
+  const auto dir = testDir();
+  const std::string base = "name = \"b\";\nseed = 3;\nproblem = { function = \"sphere\"; dimension = 4; };\n"
+                           "algorithm = { name = \"cmaes\"; };\n";
+  const auto short_config = writeConfig(dir, "short.cfg", base + "budget = { evaluations = 60; };\n");
+  const auto long_config = writeConfig(dir, "long.cfg", base + "budget = { evaluations = 150; };\n");
+  ASSERT_EQ(runSkillforge("optimize '" + short_config + "' --out '" + (dir / "run").string() + "'").exit_code, 0);
+  ASSERT_EQ(runSkillforge("optimize '" + long_config + "' --out '" + (dir / "whole").string() + "'").exit_code, 0);
+  expectOneLineError(runSkillforge("optimize '" + long_config + "' --resume '" + (dir / "run").string() + "'"), 2,
+                     {"budget.evaluations: 60 -> 150", "--budget N"});
+  const auto r = runSkillforge("optimize '" + short_config + "' --resume '" + (dir / "run").string() + "' --budget 150");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readFile(dir / "run" / "log.csv"), readFile(dir / "whole" / "log.csv"));
 }
 
 TEST(OptimizeBehaviour, ALuaObjectiveScoresTheExperiment) {
