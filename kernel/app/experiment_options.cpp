@@ -1,5 +1,8 @@
 #include "experiment_options.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+
 #include "plugin_selection.hpp"
 
 namespace skillforge::cli {
@@ -34,8 +37,20 @@ std::optional<std::filesystem::path> behaviourReplacement(const std::string& fil
   return std::filesystem::path(file);
 }
 
+// A seed is a whole number from 0 to 2^64 - 1, written as such: CLI11 would take "-1" as
+// 18446744073709551615 and a longer number as the largest, without a word.
 CLI::Option* addSeedOption(CLI::App& command, std::optional<std::uint64_t>& seed, const std::string& help) {
-  return command.add_option_function<std::uint64_t>("--seed", [&seed](const std::uint64_t& n) { seed = n; }, help);
+  return command.add_option_function<std::string>(
+      "--seed",
+      [&seed](const std::string& text) {
+        errno = 0;
+        char* end = nullptr;
+        const unsigned long long n = std::strtoull(text.c_str(), &end, 10);
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE)
+          throw InputError("--seed " + text + ": a seed is a whole number from 0 to 18446744073709551615");
+        seed = static_cast<std::uint64_t>(n);
+      },
+      help);
 }
 
 }  // namespace skillforge::cli

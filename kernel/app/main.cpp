@@ -1,7 +1,13 @@
-// skillforge: the kernel executable. Exit codes: 0 success, 2 bad input, 1 failure at run time.
+// skillforge: the kernel executable. Exit codes: 0 success, 2 bad input, 1 failure at run time,
+// 130 an optimization interrupted (Ctrl-C, SIGTERM) with its files written.
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
+
 
 #include "commands.hpp"
+#include "nearest_name.hpp"
 #include "skillforge/error.hpp"
 #include "skillforge/version.hpp"
 
@@ -22,6 +28,17 @@ int main(int argc, char** argv) {
   skillforge::cli::addCompareCommand(app, exit_code);
 
   try {
+    // A misspelt command is named, with the nearest one (CLI11 would say "A subcommand is required").
+    if (argc > 1 && argv[1][0] != '-') {
+      std::vector<std::string> names;
+      for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(command->get_name());
+      if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+        const std::string near = skillforge::kernel::nearestName(argv[1], names);
+        throw skillforge::InputError(std::string("unknown command '") + argv[1] + "'" +
+                                     (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                                     " (commands: " + skillforge::kernel::joinNames(names) + ")");
+      }
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version

@@ -1,6 +1,7 @@
 #include "planning_domain.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "config_file.hpp"
 #include "skillforge/error.hpp"
@@ -66,13 +67,24 @@ PlanningDomain PlanningDomain::read(const std::filesystem::path& file) {
         throw InputError(at(f[2]) + ": unknown precondition '" + p + "' (known: " + preconditionNames() + ")");
     }
     a.time_s = number(f[3], "Time");
-    if (a.time_s <= 0) throw InputError(at(f[3]) + ": Time must be positive (seconds)");
-    a.dx_m = number(f[4], "DeltaX");
-    a.dy_m = number(f[5], "DeltaY");
-    a.dtheta_deg = number(f[6], "DeltaT");
+    if (a.time_s <= 0 || a.time_s > 3600) throw InputError(at(f[3]) + ": Time must be positive and at most 3600 (seconds)");
+    // One action moves the agent or the ball within the field (30 m), turns it at most a circle:
+    // anything more is a typo, which would make the planner find nothing and say so only as "no plan".
+    const auto bounded = [&](const Value& v, const char* what, double limit, const char* unit) {
+      const double x = number(v, what);
+      if (!(std::abs(x) <= limit)) {
+        std::ostringstream text;
+        text << at(v) << ": " << what << " = " << x << " is beyond +-" << limit << " " << unit << " for one action";
+        throw InputError(text.str());
+      }
+      return x;
+    };
+    a.dx_m = bounded(f[4], "DeltaX", 30, "m");
+    a.dy_m = bounded(f[5], "DeltaY", 30, "m");
+    a.dtheta_deg = bounded(f[6], "DeltaT", 360, "degrees");
     if (f.size() == 9) {
-      a.ball_dx_m = number(f[7], "DeltaBallX");
-      a.ball_dy_m = number(f[8], "DeltaBallY");
+      a.ball_dx_m = bounded(f[7], "DeltaBallX", 30, "m");
+      a.ball_dy_m = bounded(f[8], "DeltaBallY", 30, "m");
     }
     domain.actions.push_back(std::move(a));
   }

@@ -1,5 +1,5 @@
 // The files an optimization run leaves in its run directory:
-//   log.csv       every evaluation as it arrives: iteration, fitness, best so far, parameters,
+//   log.csv       every evaluation as its batch comes back: iteration, fitness, best so far, parameters,
 //                 what each experiment measured. It is also the run's journal: `--resume`
 //                 replays it (nothing is lost if the run stops)
 //   inputs.json   what the results depend on (run_inputs.hpp): --resume refuses a change

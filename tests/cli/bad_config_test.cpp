@@ -83,3 +83,24 @@ TEST_F(BadConfig, UnlimitedBudgetIsRefused) {
   const auto r = runSkillforge("check " + cfg(good_rest + "budget = { evaluations = 0; };\n"));
   expectOneLineError(r, 2, {"the budget has no limit"});
 }
+
+// Accepted silently before (issue #24): each is now one line naming the culprit.
+TEST_F(BadConfig, CmaesWithOneSamplePerGenerationIsRefused) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\n"
+                                              "algorithm = { name = \"cmaes\"; popSize = 1; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2", "popSize = 1 is too small for CMA-ES"});
+}
+
+TEST_F(BadConfig, ASeedThatIsNoWholeNumberIsRefused) {
+  const std::string config = cfg(good_rest);
+  for (const char* seed : {"-1", "99999999999999999999999", "1.5"})
+    expectOneLineError(runSkillforge("optimize " + config + " --seed " + seed + " --out " + (dir / "never").string()), 2,
+                       {"--seed"});
+  EXPECT_FALSE(std::filesystem::exists(dir / "never"));
+  expectOneLineError(runSkillforge("optimize " + config + " --seed -1 --out " + (dir / "never").string()), 2,
+                     {"--seed -1: a seed is a whole number from 0 to 18446744073709551615"});
+}
+
+TEST_F(BadConfig, AMisspeltCommandIsNamedWithTheNearest) {
+  expectOneLineError(runSkillforge("optimise " + cfg(good_rest)), 2, {"unknown command 'optimise'; did you mean 'optimize'?"});
+}

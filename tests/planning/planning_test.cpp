@@ -278,7 +278,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadDomain{"UnknownPrecondition", "ActionsDescription = (\n  (\"Front\", [], [\"SeesGoal\"], 1.0, 0.1, 0.0, 0.0)\n);\n",
                   "FILE:2: unknown precondition 'SeesGoal' (known: AlignedWBall, HasTheBall)"},
         BadDomain{"NoTime", "ActionsDescription = ( (\"Front\", [], [], 0.0, 0.1, 0.0, 0.0) );\n", "FILE:1: Time must be positive"},
-        BadDomain{"NotLibconfig", "ActionsDescription = ( (\"Front\" [], [], 0.0) );\n", "FILE:1:"}),
+        BadDomain{"NotLibconfig", "ActionsDescription = ( (\"Front\" [], [], 0.0) );\n", "FILE:1:"},
+        BadDomain{"HugeStep", "ActionsDescription = (\n  (\"Front\", [], [], 1.0, 1e308, 0.0, 0.0)\n);\n",
+                  "FILE:2: DeltaX = 1e+308 is beyond +-30 m for one action"},
+        BadDomain{"HugeTurn", "ActionsDescription = ( (\"Turn\", [], [], 1.0, 0.0, 0.0, 720.0) );\n",
+                  "FILE:1: DeltaT = 720 is beyond +-360 degrees"}),
     [](const ::testing::TestParamInfo<BadDomain>& info) { return info.param.name; });
 
 TEST(PlanCommand, AGoalInsideAnObstacleIsRefused) {

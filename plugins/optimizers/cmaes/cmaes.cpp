@@ -26,7 +26,7 @@ class Cmaes final : public Optimizer {
   static SettingsSchema schema() {
     return ChangeRanges::schema() + SettingsSchema{
         {"sigma0", Value(1.0), "initial step size, in units of each parameter's step", 1e-12, 1e6},
-        {"popSize", Value(0), "samples per generation (0: 4 + 3 ln n)", 0, 100000},
+        {"popSize", Value(0), "samples per generation, 2 or more (0: 4 + 3 ln n)", 0, 100000},
         {"restarts", Value(9), "IPOP restarts, each with twice the population", 0, 100},
         {"tolX", Value(1e-7), "restart when sigma times the largest axis falls below this", 0, 1},
     };
@@ -37,6 +37,8 @@ class Cmaes final : public Optimizer {
         tol_x_(c.settings.real("tolX")), random_(c.seed) {
     requireParameters(space_, "cmaes");
     const int given = static_cast<int>(c.settings.integer("popSize"));
+    if (given == 1)  // one sample a generation ranks nothing: CMA-ES needs two to select from
+      throw InputError(c.settings.at("popSize").where.describe() + ": popSize = 1 is too small for CMA-ES; give 2 or more (0: 4 + 3 ln n)");
     lambda_ = given > 0 ? given : 4 + static_cast<int>(std::floor(3 * std::log(n_)));
     lambda_ = std::max(lambda_, 2);
     origin_ = initialPoint(space_);
