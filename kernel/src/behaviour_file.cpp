@@ -9,7 +9,7 @@
 
 namespace skillforge::kernel {
 
-std::string skillPluginForBehaviour(const std::filesystem::path& file) {
+std::string skillPluginForBehaviour(const std::filesystem::path& file, const std::vector<std::string>& available) {
   const std::string name = file.string();
   if (!std::ifstream(file))
     throw InputError(name + ": cannot read the behaviour file (does it exist?)");
@@ -27,6 +27,13 @@ std::string skillPluginForBehaviour(const std::filesystem::path& file) {
   if (model.size() > suffix.size() && model.compare(model.size() - suffix.size(), suffix.size(), suffix) == 0)
     model.resize(model.size() - suffix.size());
   std::transform(model.begin(), model.end(), model.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (std::find(available.begin(), available.end(), model) == available.end()) {
+    std::string names;
+    for (const std::string& a : available) names += (names.empty() ? "" : ", ") + a;
+    throw InputError(name + ":" + std::to_string(root->GetLineNum()) + ": type=\"" + type + "\" names the skill model '" +
+                     model + "', which no skill plugin provides (skill plugins: " + names +
+                     "; type=\"SlotBehavior\" is read by 'slot'); fix the type, or load that plugin");
+  }
   return model;
 }
 

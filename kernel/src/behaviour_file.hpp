@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace skillforge::kernel {
 
-// Throws InputError naming the file (and line) when it cannot be read, is not XML or has no type.
-std::string skillPluginForBehaviour(const std::filesystem::path& file);
+// Throws InputError naming the file (and line) when it cannot be read, is not XML or has no type,
+// or when `available` (the skill plugins there are) does not hold the one its type names.
+std::string skillPluginForBehaviour(const std::filesystem::path& file, const std::vector<std::string>& available);
 
 }  // namespace skillforge::kernel

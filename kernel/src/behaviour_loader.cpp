@@ -10,7 +10,7 @@ SelectedPlugin selectSkillModel(PluginRegistry& registry, const Value& group, co
   selection.where = group.where;
   selection.path = group.path;
   const Value* model = group.find("model");
-  Value name = model ? *model : Value(skillPluginForBehaviour(file));
+  Value name = model ? *model : Value(skillPluginForBehaviour(file, registry.namesOf(PluginKind::SkillModel)));
   if (!model) name.where = group.at("file").where, name.path = group.path + ".model";
   selection.set("name", name);
   for (const auto& [key, value] : group.members())

@@ -108,7 +108,7 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
     if (model && model->is(Value::Type::String)) {
       skill_schema = *registry.get(PluginKind::SkillModel, *model).info().schema;
     } else if (file && file->is(Value::Type::String)) {
-      Value name(skillPluginForBehaviour(resolveConfigPath(*file)));
+      Value name(skillPluginForBehaviour(resolveConfigPath(*file), registry.namesOf(PluginKind::SkillModel)));
       name.where = file->where;
       skill_schema = *registry.get(PluginKind::SkillModel, name).info().schema;
     }

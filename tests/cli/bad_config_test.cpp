@@ -1,4 +1,6 @@
 // Bad configs: one line naming file:line and what is wrong, exit 2.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "cli_expect.hpp"
@@ -103,4 +105,10 @@ TEST_F(BadConfig, ASeedThatIsNoWholeNumberIsRefused) {
 
 TEST_F(BadConfig, AMisspeltCommandIsNamedWithTheNearest) {
   expectOneLineError(runSkillforge("optimise " + cfg(good_rest)), 2, {"unknown command 'optimise'; did you mean 'optimize'?"});
+}
+
+TEST_F(BadConfig, ABehaviourOfAnUnknownTypeNamesTheXmlFile) {
+  std::ofstream(dir / "walk.xml") << "<?xml version=\"1.0\"?>\n<behavior name=\"W\" type=\"WalkBehavior\">\n</behavior>\n";
+  const auto r = runSkillforge("run " + writeConfig(dir, "walk.cfg", "behaviour = { file = \"walk.xml\"; };\n"));
+  expectOneLineError(r, 2, {"walk.xml:2: type=\"WalkBehavior\" names the skill model 'walk', which no skill plugin provides"});
 }

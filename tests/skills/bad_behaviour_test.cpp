@@ -62,6 +62,24 @@ TEST_F(BadBehaviour, AGaitWithAnUnknownAttributeOrAValueOutOfReach) {
             std::string::npos);
 }
 
+// An attribute no model reads is a typo, named with the file, the line and the ones it has.
+TEST_F(BadBehaviour, AnUnknownAttributeIsNamed) {
+  EXPECT_NE(errorOf("slot", slots("<slot delta=\"0.1\">\n<move id=\"llj3\" angle=\"20\" kpp=\"3\"/></slot>"))
+                .find("b.xml:3: <move> has no attribute 'kpp' (it has: id, angle, kp, ki, kd)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("slot", slots("<slot dleta=\"0.1\"/>")).find("<slot> has no attribute 'dleta'"), std::string::npos);
+  EXPECT_NE(errorOf("step", "<behavior name=\"S\" type=\"StepBehavior\"><step timeuot=\"1\"/></behavior>")
+                .find("<step> has no attribute 'timeuot' (it has: name, timeout, tolerance)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("cpg", "<behavior name=\"C\" type=\"CPGBehavior\" period=\"1\" cycles=\"1\">"
+                           "<pattern id=\"llj3\" amplitude=\"5\" phse=\"3\"/></behavior>")
+                .find("<pattern> has no attribute 'phse'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("gait", "<behavior name=\"G\" type=\"GaitBehavior\" cycels=\"2\"><gait/></behavior>")
+                .find("<behavior> has no attribute 'cycels' (it has: name, type, cycles)"),
+            std::string::npos);
+}
+
 TEST_F(BadBehaviour, AnotherOrUnknownBehaviourType) {
   EXPECT_NE(errorOf("slot", "<behavior name=\"K\" type=\"StepBehavior\"/>")
                 .find("behaviour type 'StepBehavior', but this model reads 'SlotBehavior' (known types: StepBehavior, SlotBehavior, CPGBehavior, GaitBehavior)"),

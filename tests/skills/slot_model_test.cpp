@@ -86,6 +86,20 @@ TEST_F(SlotModel, FinishesAfterTheSumOfItsDeltas) {
   EXPECT_EQ(cycles, 8);  // 0.16 s of 20 ms cycles
 }
 
+// A slot longer than maxDuration (2 s) runs as written, its range widened to hold it: it was cut
+// to 2 s without a word (issue #24).
+TEST_F(SlotModel, ASlotLongerThanMaxDurationRunsAsWritten) {
+  auto model = load("slot", R"(<behavior name="K" type="SlotBehavior">
+    <slot delta="3.5"><move id="llj3" angle="20"/></slot>
+  </behavior>)");
+  EXPECT_DOUBLE_EQ(model->parameters()[0].upper, 3.5);
+  auto skill = model->build(initialPoint(model->parameters()));
+  skill->start(at(0));
+  int cycles = 0;
+  while (!skill->finished() && cycles < 1000) skill->execute(at(0.02 * cycles++));
+  EXPECT_EQ(cycles, 175);  // 3.5 s of 20 ms cycles
+}
+
 TEST_F(SlotModel, StopEndsTheCurrentSlotThenRunsTheLast) {
   auto model = load("slot", R"(<behavior name="K" type="SlotBehavior">
     <slot name="a" delta="0.1"><move id="llj3" angle="20"/></slot>

@@ -109,4 +109,17 @@ void BehaviourXml::onlyChildren(const tinyxml2::XMLElement& parent, const char* 
                        ">; expected <" + allowed + ">");
 }
 
+void BehaviourXml::onlyAttributes(const tinyxml2::XMLElement& element, std::initializer_list<const char*> allowed) const {
+  for (const auto* a = element.FirstAttribute(); a; a = a->Next()) {
+    bool known = false;
+    std::string list;
+    for (const char* name : allowed) {
+      known = known || std::string(a->Name()) == name;
+      list += std::string(list.empty() ? "" : ", ") + name;
+    }
+    if (!known)
+      throw InputError(where(element) + ": <" + element.Name() + "> has no attribute '" + a->Name() + "' (it has: " + list + ")");
+  }
+}
+
 }  // namespace skillforge::skills

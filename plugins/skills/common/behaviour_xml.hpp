@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <initializer_list>
 #include <string>
 
 #include <tinyxml2.h>
@@ -40,6 +41,9 @@ class BehaviourXml {
 
   // Throws InputError for an element under `parent` not named `allowed`.
   void onlyChildren(const tinyxml2::XMLElement& parent, const char* allowed) const;
+  // Throws InputError (file:line) for an attribute not in `allowed`: a typo (kpp="3") would
+  // otherwise be ignored without a word.
+  void onlyAttributes(const tinyxml2::XMLElement& element, std::initializer_list<const char*> allowed) const;
 
  private:
   std::string file_;

@@ -132,7 +132,10 @@ TunableSelection::TunableSelection(std::vector<TunableField> fields, const Setti
       p.lower = std::max(p.lower, f.value - window);
       p.upper = std::min(p.upper, f.value + window);
     }
-    p.initial = std::clamp(p.initial, p.lower, p.upper);
+    // A behaviour runs as written: a slot longer than maxDuration (or shorter than minDuration)
+    // widens its own range instead of being cut to it without a word.
+    p.lower = std::min(p.lower, p.initial);
+    p.upper = std::max(p.upper, p.initial);
     parameter_of_field_[i] = static_cast<int>(space_.size());
     space_.push_back(p);
   }

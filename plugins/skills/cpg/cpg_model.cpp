@@ -120,6 +120,7 @@ class CpgModel final : public SkillModel {
     const BehaviourXml xml(file, "CPGBehavior");
     const auto& root = xml.root();
     xml.onlyChildren(root, "pattern");
+    xml.onlyAttributes(root, {"name", "type", "period", "cycles", "duration", "legPhaseOffsets"});
     Behaviour b;
     b.name = xml.name();
     b.period_s = xml.duration(root, "period", 0, true);
@@ -138,6 +139,7 @@ class CpgModel final : public SkillModel {
     b.leg_phase_offsets = root.BoolAttribute("legPhaseOffsets", true);
     std::set<std::size_t> joints;
     for (const auto* e = root.FirstChildElement("pattern"); e; e = e->NextSiblingElement("pattern")) {
+      xml.onlyAttributes(*e, {"id", "offset", "amplitude", "phase"});
       Pattern p;
       p.joint = xml.joint(*e);
       p.id = e->Attribute("id");

@@ -172,6 +172,7 @@ class GaitModel final : public SkillModel {
     const BehaviourXml xml(file, "GaitBehavior");
     const auto& root = xml.root();
     xml.onlyChildren(root, "gait");
+    xml.onlyAttributes(root, {"name", "type", "cycles"});
     Behaviour b;
     b.name = xml.name();
     const double cycles = xml.number(root, "cycles", 1);

@@ -154,9 +154,11 @@ class SlotModel final : public SkillModel {
   static Behaviour load(const std::string& file) {
     const BehaviourXml xml(file, "SlotBehavior");
     xml.onlyChildren(xml.root(), "slot");
+    xml.onlyAttributes(xml.root(), {"name", "type"});
     Behaviour b{xml.name(), {}};
     std::set<std::string> names;
     for (const auto* e = xml.root().FirstChildElement("slot"); e; e = e->NextSiblingElement("slot")) {
+      xml.onlyAttributes(*e, {"name", "delta", "phaseStart", "phaseEnd"});
       Slot slot;
       slot.name = e->Attribute("name") ? e->Attribute("name") : "slot" + std::to_string(b.slots.size());
       if (!names.insert(slot.name).second)
@@ -171,6 +173,7 @@ class SlotModel final : public SkillModel {
       xml.onlyChildren(*e, "move");
       std::set<std::size_t> joints;
       for (const auto* m = e->FirstChildElement("move"); m; m = m->NextSiblingElement("move")) {
+        xml.onlyAttributes(*m, {"id", "angle", "kp", "ki", "kd"});
         Move move;
         move.joint = xml.joint(*m);
         move.id = m->Attribute("id");

@@ -135,9 +135,11 @@ class StepModel final : public SkillModel {
   static Behaviour load(const std::string& file) {
     const BehaviourXml xml(file, "StepBehavior");
     xml.onlyChildren(xml.root(), "step");
+    xml.onlyAttributes(xml.root(), {"name", "type"});
     Behaviour b{xml.name(), {}};
     std::set<std::string> names;
     for (const auto* e = xml.root().FirstChildElement("step"); e; e = e->NextSiblingElement("step")) {
+      xml.onlyAttributes(*e, {"name", "timeout", "tolerance"});
       Step step;
       step.name = e->Attribute("name") ? e->Attribute("name") : "step" + std::to_string(b.steps.size());
       if (!names.insert(step.name).second)
@@ -147,6 +149,7 @@ class StepModel final : public SkillModel {
       xml.onlyChildren(*e, "move");
       std::set<std::size_t> joints;
       for (const auto* m = e->FirstChildElement("move"); m; m = m->NextSiblingElement("move")) {
+        xml.onlyAttributes(*m, {"id", "angle", "tolerance"});
         Move move;
         move.joint = xml.joint(*m);
         move.id = m->Attribute("id");
