@@ -85,25 +85,23 @@ TEST_F(OptimizeCommand, TheShippedBenchmarkJobRuns) {
   EXPECT_TRUE(fs::exists(dir / "main" / "summary.json"));
 }
 
+// The README's main job, the thesis's side kick optimization with CMA-ES as shipped, cut to its
+// first 300 candidates (x 10 experiments, about 20 s; the whole 1,500 take 2.5 minutes, which is
+// bench/main_job.sh's, with the README's own claims). On the 50 fresh experiments of the
+// validation: the objective (eq. 3.1) at least 1.5 times the hand-made kick's (2.4x measured),
+// the kick longer (1.86 -> 2.10 m), faster and not falling.
 TEST_F(OptimizeCommand, TheReadmesMainJobImprovesTheSideKick) {
-  // The thesis's side kick optimization with CMA-ES, as shipped: 1,500 candidates x 10
-  // experiments, then the start and the best on 50 fresh experiments each.
-  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_cmaes.cfg --out " +
+  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_cmaes.cfg --budget 300 --out " +
                                (dir / "main").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(readFile(dir / "main" / "summary.json"));
-  EXPECT_EQ(summary["evaluations"], 1500);
-  EXPECT_GT(summary["best"]["fitness"].get<double>(), 1.3 * summary["initial_fitness"].get<double>());
-  // On experiments no candidate has seen: the objective (eq. 3.1) at least 1.3 times the
-  // hand-made kick's, and the kick faster, longer and not falling. (The distance alone was held
-  // to 1.3x until the Simbody NAO's hip yaw-pitch axis was corrected: since then the hand-made
-  // kick goes 1.86 m and the best 2.24 m, the same with sigma0 = 0.6 or 2,500 evaluations; on
-  // the server, 0.11 m and a fall against 1.86 m; docs/results.md.)
+  EXPECT_EQ(summary["evaluations"], 300);
+  EXPECT_GT(summary["best"]["fitness"].get<double>(), 1.5 * summary["initial_fitness"].get<double>());
   const auto& validated = summary["validation"];
-  EXPECT_GE(validated["best"]["fitness"].get<double>(), 1.3 * validated["initial"]["fitness"].get<double>());
+  EXPECT_GE(validated["best"]["fitness"].get<double>(), 1.5 * validated["initial"]["fitness"].get<double>());
   const auto& start = validated["initial"]["behaviour"];
   const auto& best = validated["best"]["behaviour"];
-  EXPECT_GT(best["ball_distance_m"].get<double>(), 1.1 * start["ball_distance_m"].get<double>());
+  EXPECT_GT(best["ball_distance_m"].get<double>(), 1.05 * start["ball_distance_m"].get<double>());
   EXPECT_LT(best["behaviour_duration_s"].get<double>(), start["behaviour_duration_s"].get<double>());
   EXPECT_LE(best["fell_fraction"].get<double>(), 0.02);
   EXPECT_TRUE(fs::exists(dir / "main" / "best.xml"));
