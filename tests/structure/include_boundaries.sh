@@ -1,36 +1,34 @@
 #!/usr/bin/env bash
 # The kernel knows interfaces only and plugins know the SDK only: no plugin source includes a
-# kernel header, and the kernel includes no plugin header.
+# kernel header, and the kernel includes no plugin header. One pass over the includes (a grep
+# per file and header took minutes on a busy machine).
 set -euo pipefail
 root=$1
+cd "$root"
 status=0
 
-kernel_headers=$(cd "$root/kernel" && find . -name '*.hpp' -printf '%f\n' | sort -u)
-plugin_headers=$(cd "$root" && find plugins examples -name '*.hpp' -printf '%f\n' 2>/dev/null | sort -u)
+# "file<TAB>included path" for every #include of the given sources.
+includes() { grep -HoE '#include *["<][^">]+[">]' "$@" | sed -E 's/:#include *["<]([^">]+)[">]$/\t\1/' || true; }
+# The lines of `includes` whose included file's name is one of the headers in $1 (a file of names).
+offending() { awk -F'\t' 'NR == FNR { h[$0] = 1; next } { n = $2; sub(/.*\//, "", n); if (n in h) print $1 " -> " $2 }' "$1" -; }
 
-while IFS= read -r file; do
-  while IFS= read -r header; do
-    [ -n "$header" ] || continue
-    if grep -Eq "#include *[\"<]([^\">]*/)?$header[\">]" "$file"; then
-      echo "plugin source includes a kernel header: $file -> $header"; status=1
-    fi
-  done <<< "$kernel_headers"
-  if grep -Eq '#include *["<](kernel|src)/' "$file"; then
-    echo "plugin source includes from the kernel tree: $file"; status=1
-  fi
-done < <(find "$root/plugins" "$root/examples" -name '*.cpp' -o -name '*.hpp')
+kernel_headers=$(mktemp); plugin_headers=$(mktemp)
+trap 'rm -f "$kernel_headers" "$plugin_headers"' EXIT
+find kernel -name '*.hpp' -printf '%f\n' | sort -u > "$kernel_headers"
+find plugins examples -name '*.hpp' -printf '%f\n' 2>/dev/null | sort -u > "$plugin_headers"
+mapfile -t plugin_sources < <(find plugins examples \( -name '*.cpp' -o -name '*.hpp' \))
+mapfile -t kernel_sources < <(find kernel \( -name '*.cpp' -o -name '*.hpp' \))
 
-while IFS= read -r file; do
-  while IFS= read -r header; do
-    [ -n "$header" ] || continue
-    if grep -Eq "#include *[\"<]([^\">]*/)?$header[\">]" "$file"; then
-      echo "kernel source includes a plugin header: $file -> $header"; status=1
-    fi
-  done <<< "$plugin_headers"
-  if grep -Eq '#include *["<][^">]*plugins/' "$file"; then
-    echo "kernel source includes from the plugin tree: $file"; status=1
-  fi
-done < <(find "$root/kernel" -name '*.cpp' -o -name '*.hpp')
+plugin_includes=$(includes "${plugin_sources[@]}")
+kernel_includes=$(includes "${kernel_sources[@]}")
+bad=$(offending "$kernel_headers" <<< "$plugin_includes")
+[ -z "$bad" ] || { echo "plugin source includes a kernel header: $bad"; status=1; }
+bad=$(awk -F'\t' '$2 ~ /^(kernel|src)\// { print $1 " -> " $2 }' <<< "$plugin_includes")
+[ -z "$bad" ] || { echo "plugin source includes from the kernel tree: $bad"; status=1; }
+bad=$(offending "$plugin_headers" <<< "$kernel_includes")
+[ -z "$bad" ] || { echo "kernel source includes a plugin header: $bad"; status=1; }
+bad=$(awk -F'\t' '$2 ~ /plugins\// { print $1 " -> " $2 }' <<< "$kernel_includes")
+[ -z "$bad" ] || { echo "kernel source includes from the plugin tree: $bad"; status=1; }
 
 [ $status -eq 0 ] && echo "include boundaries hold"
 exit $status
