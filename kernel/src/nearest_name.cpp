@@ -37,7 +37,17 @@ std::string nearestName(std::string_view word, const std::vector<std::string>& c
   }
   // A typo changes a few letters; beyond a third of the word it is another word.
   const std::size_t tolerance = std::max<std::size_t>(2, word.size() / 3);
-  return best_distance <= tolerance ? best : std::string();
+  if (!best.empty() && best_distance <= tolerance) return best;
+  // An abbreviation: the word begins exactly one candidate (positionTol -> positionTolerance).
+  const auto begins = [&](const std::string& candidate) {
+    return word.size() >= 3 && word.size() < candidate.size() &&
+           std::equal(word.begin(), word.end(), candidate.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+           });
+  };
+  if (std::count_if(candidates.begin(), candidates.end(), begins) == 1)
+    return *std::find_if(candidates.begin(), candidates.end(), begins);
+  return std::string();
 }
 
 std::string joinNames(const std::vector<std::string>& names) {

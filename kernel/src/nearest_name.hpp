@@ -7,8 +7,8 @@
 
 namespace skillforge::kernel {
 
-// The candidate closest to `word` by edit distance (case-insensitive), or "" when none is
-// close enough to be a plausible typo.
+// The candidate closest to `word` by edit distance (case-insensitive), or the one candidate the
+// word abbreviates (3 letters or more), or "" when none is close enough to be a plausible typo.
 std::string nearestName(std::string_view word, const std::vector<std::string>& candidates);
 
 // "a, b, c" (or "(none)").

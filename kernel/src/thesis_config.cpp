@@ -4,6 +4,7 @@
 
 #include "behaviour_file.hpp"
 #include "config_file.hpp"
+#include "nearest_name.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -119,6 +120,20 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
     if (inSchema(known, key)) continue;
     if (inSchema(algorithm_schema, key)) moveInto(config, key, "algorithm", key);
     else if (inSchema(skill_schema, key)) moveInto(config, key, "behaviour", key);
+    else {
+      // Not a key of the job's: a typo of one of the algorithm's or the skill model's, which a
+      // thesis-style config gives at the top level, is named as such (the job's own list would
+      // not hold it).
+      std::vector<std::string> job_keys, plugin_keys;
+      for (const auto& spec : known) job_keys.push_back(spec.key);
+      for (const auto* schema : {&algorithm_schema, &skill_schema})
+        for (const auto& spec : *schema) plugin_keys.push_back(spec.key);
+      const std::string near = nearestName(key, plugin_keys);
+      if (!near.empty() && nearestName(key, job_keys).empty())
+        throw InputError(config.at(key).where.describe() + ": unknown setting '" + key + "'; did you mean '" + near +
+                         "' (a setting of the " + (inSchema(algorithm_schema, near) ? "algorithm" : "skill model") +
+                         ", which may be given at the top level)?");
+    }
   }
   return config;
 }

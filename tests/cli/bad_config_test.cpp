@@ -112,3 +112,15 @@ TEST_F(BadConfig, ABehaviourOfAnUnknownTypeNamesTheXmlFile) {
   const auto r = runSkillforge("run " + writeConfig(dir, "walk.cfg", "behaviour = { file = \"walk.xml\"; };\n"));
   expectOneLineError(r, 2, {"walk.xml:2: type=\"WalkBehavior\" names the skill model 'walk', which no skill plugin provides"});
 }
+
+TEST_F(BadConfig, AFlatKeyNearAnAlgorithmSettingIsNamedAsOne) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\n"
+                                              "algorithm = { name = \"cmaes\"; };\nsigma00 = 0.3;\n"));
+  expectOneLineError(r, 2, {"run.cfg:3", "unknown setting 'sigma00'; did you mean 'sigma0' (a setting of the algorithm"});
+}
+
+TEST_F(BadConfig, AnAbbreviatedNestedKeyIsCompleted) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\n"
+                                              "algorithm = { name = \"cmaes\"; };\nbudget = { evaluat = 10; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:3", "'budget.evaluat'", "did you mean 'evaluations'?"});
+}
