@@ -95,6 +95,10 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
       groupOf(config, "simulator").set("serverRestartTime", *restart);
     }
   }
+  if (const Value* algorithm = config.find("algorithm");
+      algorithm && !algorithm->is(Value::Type::String) && !algorithm->is(Value::Type::Group))
+    throw InputError(algorithm->where.describe() + ": 'algorithm' names an optimizer plugin: algorithm = \"cmaes\"; or "
+                     "algorithm = { name = \"cmaes\"; <its settings> }; (skillforge plugins lists them)");
   if (config.find("algorithm")) groupOf(config, "algorithm");  // a string name becomes a group
   if (config.find("objective")) groupOf(config, "objective");  // "sideKick" becomes { name = "sideKick"; }
 
@@ -128,6 +132,11 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
       for (const auto& spec : known) job_keys.push_back(spec.key);
       for (const auto* schema : {&algorithm_schema, &skill_schema})
         for (const auto& spec : *schema) plugin_keys.push_back(spec.key);
+      // A thesis-style optimizer key with no algorithm to give it to.
+      if (inSchema(known, "algorithm") && !config.find("algorithm") && nearestName(key, job_keys).empty())
+        throw InputError(config.at(key).where.describe() + ": unknown setting '" + key +
+                         "', and the config names no algorithm: an optimizer's setting given at the top level needs "
+                         "algorithm = \"<name>\"; (skillforge plugins lists the optimizers)");
       const std::string near = nearestName(key, plugin_keys);
       if (!near.empty() && nearestName(key, job_keys).empty())
         throw InputError(config.at(key).where.describe() + ": unknown setting '" + key + "'; did you mean '" + near +

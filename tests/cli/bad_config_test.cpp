@@ -124,3 +124,10 @@ TEST_F(BadConfig, AnAbbreviatedNestedKeyIsCompleted) {
                                               "algorithm = { name = \"cmaes\"; };\nbudget = { evaluat = 10; };\n"));
   expectOneLineError(r, 2, {"run.cfg:3", "'budget.evaluat'", "did you mean 'evaluations'?"});
 }
+
+TEST_F(BadConfig, AnAlgorithmThatIsNoNameOrAMissingOneIsSaidSo) {
+  expectOneLineError(runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\nalgorithm = 5;\n")), 2,
+                     {"run.cfg:2", "'algorithm' names an optimizer plugin"});
+  expectOneLineError(runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\nsigma0 = 0.3;\n")), 2,
+                     {"run.cfg:2", "unknown setting 'sigma0', and the config names no algorithm"});
+}
