@@ -86,6 +86,10 @@ BenchmarkProblem::BenchmarkProblem(const Settings& settings) {
   const double lower = settings.real("lower"), upper = settings.real("upper"), start = settings.real("start");
   if (!(lower < upper))
     throw InputError(settings.at("upper").where.describe() + ": problem.upper must be above problem.lower");
+  // Every optimizer samples or steps across the box: its width must be a number (1e308 - -1e308 is not).
+  if (!std::isfinite(upper - lower) || upper - lower > 1e100)
+    throw InputError(settings.at("upper").where.describe() + ": the box [problem.lower, problem.upper] is too wide to "
+                     "search (at most 1e100 across); give the region the optimum lies in");
   if (start < lower || start > upper)
     throw InputError(settings.at("start").where.describe() + ": problem.start must lie within [lower, upper]");
   noise_sigma_ = settings.real("noiseSigma");

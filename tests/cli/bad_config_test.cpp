@@ -131,3 +131,9 @@ TEST_F(BadConfig, AnAlgorithmThatIsNoNameOrAMissingOneIsSaidSo) {
   expectOneLineError(runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\nsigma0 = 0.3;\n")), 2,
                      {"run.cfg:2", "unknown setting 'sigma0', and the config names no algorithm"});
 }
+
+TEST_F(BadConfig, ABoxTooWideToSearchIsRefusedAtItsLine) {
+  expectOneLineError(runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3;\n"
+                                                  "  lower = -1e308; upper = 1e308; };\nalgorithm = \"random\";\n")), 2,
+                     {"run.cfg:2", "too wide to search"});
+}
