@@ -134,6 +134,7 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
         // afresh from a pose a little off may start otherwise (a turn the other way, say),
         // and every change of walk is a chance to fall.
         const bool on_course = replan_on_deviation_ && plan_step > 0 && plan_step < plan.actions.size() &&
+                               plan_step < plan.poses.size() &&
                                std::hypot(here.x_m - plan.poses[plan_step].x_m, here.y_m - plan.poses[plan_step].y_m) <=
                                    replan_position_m_ &&
                                headingDifference(here.theta_deg, plan.poses[plan_step].theta_deg) <= replan_orientation_deg_;
