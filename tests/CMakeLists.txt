@@ -16,9 +16,11 @@ add_fixture_plugin(skillforge_optimizer_other_compiler other_compiler.cpp)
 add_fixture_plugin(skillforge_optimizer_not_a_plugin no_entry_points.cpp)
 add_fixture_plugin(skillforge_optimizer_misbehaving misbehaving_optimizer.cpp)
 add_fixture_plugin(skillforge_objective_nan_objective nan_objective.cpp)
+add_fixture_plugin(skillforge_simulator_diverging diverging_simulator.cpp)
 set(fixture_targets fixture_skillforge_optimizer_unresolved fixture_skillforge_optimizer_other_abi
     fixture_skillforge_optimizer_other_compiler fixture_skillforge_optimizer_not_a_plugin
-    fixture_skillforge_optimizer_misbehaving fixture_skillforge_objective_nan_objective)
+    fixture_skillforge_optimizer_misbehaving fixture_skillforge_objective_nan_objective
+    fixture_skillforge_simulator_diverging)
 
 # The SimSpark protocol test server, which answers like the recorded rcssserver3d.
 add_executable(fake_simspark_server support/fake_simspark_server.cpp)
@@ -119,7 +121,7 @@ find_program(SKILLFORGE_MPIRUN mpirun)
 if(TARGET skillforge_executor_mpi AND SKILLFORGE_MPIRUN)
   add_test(NAME mpi.three_ranks_match_serial_survive_a_dead_rank
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_executor_test.sh $<TARGET_FILE:skillforge>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi)
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi ${SKILLFORGE_FIXTURE_PLUGIN_DIR})
   set_tests_properties(mpi.three_ranks_match_serial_survive_a_dead_rank PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "SkillForge: the MPI test is not registered: no mpi executor plugin or no mpirun")

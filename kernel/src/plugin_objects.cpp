@@ -139,6 +139,8 @@ class CheckedSkillModel final : public SkillModel {
   std::shared_ptr<const void> library_;
 };
 
+bool finiteVec(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 class CheckedSimulator final : public Simulator {
  public:
   CheckedSimulator(std::shared_ptr<Simulator> inner, std::string who)
@@ -151,14 +153,24 @@ class CheckedSimulator final : public Simulator {
   void placeBall(const Vec3& position_m, const Vec3& velocity_m_s) override {
     callPlugin(who_, "placeBall", [&] { inner_->placeBall(position_m, velocity_m_s); });
   }
+  // A state that is no number is a simulation that diverged: the experiment fails, saying so,
+  // rather than being scored on NaN (which compares false with everything: "not fallen").
   const Perception& step(const JointVelocities& command) override {
-    return callPlugin(who_, "step", [&]() -> const Perception& { return inner_->step(command); });
+    const Perception& p = callPlugin(who_, "step", [&]() -> const Perception& { return inner_->step(command); });
+    bool finite = std::isfinite(p.time_s) && finiteVec(p.gyro_deg_s) && finiteVec(p.accel_m_s2);
+    for (double a : p.joint_angle_deg) finite = finite && std::isfinite(a);
+    if (!finite) throw RuntimeError(who_ + ": the simulation diverged (its perception is not finite after step())");
+    return p;
   }
   const Perception& perception() const override {
     return callPlugin(who_, "perception", [&]() -> const Perception& { return inner_->perception(); });
   }
   GroundTruth groundTruth() const override {
-    return callPlugin(who_, "groundTruth", [&] { return inner_->groundTruth(); });
+    GroundTruth t = callPlugin(who_, "groundTruth", [&] { return inner_->groundTruth(); });
+    if (!finiteVec(t.torso_position_m) || !finiteVec(t.torso_up) || !finiteVec(t.ball_position_m) ||
+        !std::isfinite(t.torso_heading_deg))
+      throw RuntimeError(who_ + ": the simulation diverged (the robot's or the ball's pose is not finite)");
+    return t;
   }
   double cycle_s() const override { return callPlugin(who_, "cycle_s", [&] { return inner_->cycle_s(); }); }
   std::vector<BodyModel> bodyModels() const override {

@@ -3,9 +3,11 @@
 # serial run with the same seed; a worker rank killed mid-run is reported, its results so far
 # are in the journal, and --resume finishes the run as if nothing happened; an objective
 # script's error on a worker rank is one line naming the script.
-#   mpi_executor_test.sh SKILLFORGE_EXE SOURCE_DIR WORK_DIR
+# A simulation that diverges on a worker rank fails that evaluation and the run goes on, with the
+# serial run's log.
+#   mpi_executor_test.sh SKILLFORGE_EXE SOURCE_DIR WORK_DIR FIXTURE_PLUGIN_DIR
 set -uo pipefail
-exe=$1 src=$2 work=$3
+exe=$1 src=$2 work=$3 fixtures=$4
 rm -rf "$work" && mkdir -p "$work"
 if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 mpirun=(mpirun --oversubscribe -np 3)
@@ -68,4 +70,26 @@ errors=$(grep -c "skillforge: error" "$work/broken.err")
   && ok "a worker's Lua error is one line naming broken.lua:2 (exit $code)" \
   || fail "Lua error on a worker: exit $code, $errors error lines: $(cat "$work/broken.err")"
 [ -f "$work/broken/log.csv" ] && ok "and the log is kept" || fail "no log after the Lua error"
+# 4. A simulation that diverges (its state NaN) on the worker ranks.
+diverging() {  # diverging NAME EXECUTOR
+  cat > "$work/$1.cfg" <<CFG
+name = "$1";
+seed = 1;
+plugins = ["$fixtures/skillforge_simulator_diverging.so"];
+simulator = { name = "diverging"; mode = "nan"; every = 3; };
+behaviour = { file = "$src/behaviors/side_kick_left.xml"; slots = ["strike"]; };
+objective = "sideKick";
+experiment = { numExp = 1; waitAfter = 0.5; };
+algorithm = "random";
+budget = { evaluations = 12; };
+executor = { name = "$2"; };
+CFG
+  echo "$work/$1.cfg"
+}
+"$exe" optimize "$(diverging dv_serial serial)" --out "$work/dv_serial" > /dev/null 2>&1 || fail "the diverging serial run failed"
+"${mpirun[@]}" "$exe" optimize "$(diverging dv_mpi mpi)" --out "$work/dv_mpi" > "$work/dv_mpi.out" 2>&1; code=$?
+diverged=$(grep -c "the simulation diverged" "$work/dv_mpi/log.csv" 2>/dev/null || echo 0)
+[ "$code" -eq 0 ] && [ "$diverged" -ge 1 ] && cmp -s "$work/dv_serial/log.csv" "$work/dv_mpi/log.csv" \
+  && ok "a diverging simulation on the workers fails $diverged of 12 evaluations, the run goes on, the serial log" \
+  || fail "diverging on MPI: exit $code, $diverged diverged: $(tail -2 "$work/dv_mpi.out")"
 exit $failed

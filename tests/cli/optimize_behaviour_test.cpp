@@ -2,6 +2,7 @@
 // that repeats a run whatever the thread count, and a killed run resumed to the same end.
 #include <chrono>
 #include <csignal>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -177,6 +178,45 @@ TEST(OptimizeBehaviour, ALongerBudgetIsGivenExplicitly) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(readFile(dir / "run" / "log.csv"), readFile(dir / "whole" / "log.csv"));
 }
+
+// A simulation that diverges (its state turns to NaN, or its step throws, as a physics library
+// that blows up does) fails that evaluation, named in the log, and the run goes on: on the
+// serial and the threads executor alike, with the same log (the mpi one: mpi_executor_test.sh).
+class DivergingSimulation : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  const auto config = [&](const std::string& executor) {
+    return writeConfig(dir, executor + ".cfg",
+        "name = \"dv\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
+        "simulator = { name = \"diverging\"; mode = \"" + GetParam() + "\"; every = 3; };\n"
+        "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
+        "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
+        "budget = { evaluations = 12; };\nexecutor = { name = \"" + executor + "\";" +
+        (executor == "threads" ? " threads = 2;" : "") + " };\n");
+  };
+  std::string serial_log;
+  for (const std::string executor : {"serial", "threads"}) {
+    const auto r = runSkillforge("optimize '" + config(executor) + "' --out '" + (dir / executor).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << executor << ": " << r.err;
+    const std::string log = readFile(dir / executor / "log.csv");
+    int failed = 0, scored = 0;
+    std::istringstream rows(log);
+    std::string row;
+    std::getline(rows, row);  // the header
+    while (std::getline(rows, row)) (row.find("the simulation diverged") != std::string::npos ||
+                                     row.find("blew up") != std::string::npos ? failed : scored)++;
+    EXPECT_EQ(failed + scored, 12) << executor;
+    EXPECT_GE(failed, 1) << executor << "\n" << log;
+    EXPECT_GE(scored, 1) << executor << "\n" << log;
+    EXPECT_NE(log.find("simulator 'diverging'"), std::string::npos) << log;  // the plugin is named
+    if (executor == "serial") serial_log = log;
+    else EXPECT_EQ(log, serial_log);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, DivergingSimulation, ::testing::Values("nan", "throw"));
 
 TEST(OptimizeBehaviour, ALuaObjectiveScoresTheExperiment) {
   const auto dir = testDir();
