@@ -47,6 +47,7 @@ add_library(skillforge_kernel STATIC
   src/plugin_selection.cpp
   src/progress.cpp
   src/run_job.cpp
+  src/crash_report.cpp
   src/run_inputs.cpp
   src/run_recorder.cpp
   src/run_report.cpp

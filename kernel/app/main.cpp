@@ -7,11 +7,13 @@
 
 
 #include "commands.hpp"
+#include "crash_report.hpp"
 #include "nearest_name.hpp"
 #include "skillforge/error.hpp"
 #include "skillforge/version.hpp"
 
 int main(int argc, char** argv) {
+  skillforge::kernel::installCrashReport();
   CLI::App app{"SkillForge: optimize and plan soccer skills for simulated NAO humanoids"};
   app.set_version_flag("--version", std::string("skillforge (SDK ") + SKILLFORGE_SDK_VERSION_STRING +
                                         ", ABI " + SKILLFORGE_STRINGIFY(SKILLFORGE_ABI_VERSION) + ")");

@@ -24,10 +24,23 @@ inline std::string oneLine(const char* text) {
   return out;
 }
 
+// The plugin call this thread is in, so that a crash inside a plugin is reported with its name
+// (crash_report.hpp). Nested calls restore the outer one.
+struct PluginCallSite {
+  const std::string* who = nullptr;
+  const char* function = nullptr;
+};
+inline thread_local PluginCallSite t_plugin_call;
+
 // Runs `call` (a call into plugin `who`), keeping the category of a SkillForge error and
 // naming the plugin in the message.
 template <typename Call>
 auto callPlugin(const std::string& who, const char* function, Call&& call) -> decltype(call()) {
+  struct Enter {
+    PluginCallSite outer = t_plugin_call;
+    Enter(const std::string& w, const char* f) { t_plugin_call = {&w, f}; }
+    ~Enter() { t_plugin_call = outer; }
+  } enter(who, function);
   try {
     return call();
   } catch (const InputError& e) {

@@ -218,6 +218,27 @@ TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
 
 INSTANTIATE_TEST_SUITE_P(Faults, DivergingSimulation, ::testing::Values("nan", "throw"));
 
+// A plugin that crashes the process (a segfault in step()): the run cannot go on in that process,
+// but it ends with one line naming the plugin call and the signal, and log.csv keeps what was done.
+TEST(OptimizeBehaviour, ACrashInAPluginIsNamedAndTheLogKept) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  const auto config = writeConfig(dir, "crash.cfg",
+      "name = \"crash\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
+      "simulator = { name = \"diverging\"; mode = \"crash\"; every = 3; };\n"
+      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
+      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"hcr\";\n"
+      "budget = { evaluations = 12; };\nexecutor = { name = \"threads\"; threads = 2; };\n");
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("skillforge: crashed: Segmentation fault in simulator 'diverging' step()"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("log.csv"), std::string::npos) << r.err;
+  const std::string log = readFile(dir / "run" / "log.csv");
+  EXPECT_EQ(log.rfind("evaluation,iteration,fitness", 0), 0u) << log;
+  EXPECT_NE(log.find("\n0,0,"), std::string::npos) << log;  // the start, evaluated before the crash
+  EXPECT_TRUE(fs::exists(dir / "run" / "inputs.json"));
+}
+
 TEST(OptimizeBehaviour, ALuaObjectiveScoresTheExperiment) {
   const auto dir = testDir();
   writeLua(dir, "function objective(exp)\n  return exp.ball_displacement_m.y - math.abs(exp.ball_displacement_m.x)\nend\n");
