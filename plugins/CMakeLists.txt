@@ -8,8 +8,10 @@ add_subdirectory(optimizers/ga)
 add_subdirectory(optimizers/tabu)
 add_subdirectory(optimizers/cmaes)
 add_subdirectory(optimizers/pagmo)  # optional: needs pagmo2
+add_subdirectory(executors/common)
 add_subdirectory(executors/serial)
 add_subdirectory(executors/threads)
+add_subdirectory(executors/processes)
 add_subdirectory(executors/mpi)  # optional: needs MPI
 add_subdirectory(skills/common)
 add_subdirectory(skills/step)

@@ -194,10 +194,10 @@ TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
         "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
         "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
         "budget = { evaluations = 12; };\nexecutor = { name = \"" + executor + "\";" +
-        (executor == "threads" ? " threads = 2;" : "") + " };\n");
+        (executor == "threads" ? " threads = 2;" : executor == "processes" ? " processes = 2;" : "") + " };\n");
   };
   std::string serial_log;
-  for (const std::string executor : {"serial", "threads"}) {
+  for (const std::string executor : {"serial", "threads", "processes"}) {
     const auto r = runSkillforge("optimize '" + config(executor) + "' --out '" + (dir / executor).string() + "'");
     ASSERT_EQ(r.exit_code, 0) << executor << ": " << r.err;
     const std::string log = readFile(dir / executor / "log.csv");
@@ -217,6 +217,28 @@ TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, DivergingSimulation, ::testing::Values("nan", "throw"));
+
+// With the processes executor a plugin that crashes (a segfault in step()) fails that evaluation
+// only, named with the plugin call and the signal, and the run ends normally.
+TEST(OptimizeBehaviour, WithProcessesACrashFailsOneEvaluationAndTheRunGoesOn) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  const auto config = writeConfig(dir, "crash.cfg",
+      "name = \"crash\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
+      "simulator = { name = \"diverging\"; mode = \"crash\"; every = 17; };\n"
+      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
+      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
+      "budget = { evaluations = 50; };\nexecutor = { name = \"processes\"; processes = 2; };\n");
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string log = readFile(dir / "run" / "log.csv");
+  const std::string crash = "the evaluation's process died of signal 11 (Segmentation fault in simulator 'diverging' step())";
+  std::size_t crashed = 0;
+  for (std::size_t at = log.find(crash); at != std::string::npos; at = log.find(crash, at + 1)) ++crashed;
+  EXPECT_GE(crashed, 1u) << log;
+  EXPECT_LE(crashed, 5u) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 51) << log;  // the header and all 50 evaluations
+}
 
 // A plugin that crashes the process (a segfault in step()): the run cannot go on in that process,
 // but it ends with one line naming the plugin call and the signal, and log.csv keeps what was done.

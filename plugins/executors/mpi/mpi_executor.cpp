@@ -79,7 +79,7 @@ class MpiExecutor final : public Executor {
     std::size_t next = 0, in_flight = 0;
     const auto hand_out = [&](int rank) {
       assigned[static_cast<std::size_t>(rank)] = next;
-      send(mpi::packItem(first_id + next, batch[next]), rank, kWork);
+      send(wire::packItem(first_id + next, batch[next]), rank, kWork);
       ++next;
       ++in_flight;
     };
@@ -98,7 +98,7 @@ class MpiExecutor final : public Executor {
         }
         continue;
       }
-      out[assigned[static_cast<std::size_t>(rank)]] = mpi::unpackEvaluation(bytes);
+      out[assigned[static_cast<std::size_t>(rank)]] = wire::unpackEvaluation(bytes);
       if (failure.empty() && next < batch.size()) hand_out(rank);
     }
     if (!failure.empty()) {
@@ -130,9 +130,9 @@ class MpiExecutor final : public Executor {
       const std::vector<char> bytes = receive(0, kWork);
       std::uint64_t id = 0;
       ParameterVector x;
-      mpi::unpackItem(bytes, id, x);
+      wire::unpackItem(bytes, id, x);
       try {
-        send(mpi::packEvaluation(worker.evaluate(x, id)), 0, kResult);
+        send(wire::packEvaluation(worker.evaluate(x, id)), 0, kResult);
       } catch (const InputError& e) {
         const std::string text = std::string("I") + e.what();
         send({text.begin(), text.end()}, 0, kFailure);

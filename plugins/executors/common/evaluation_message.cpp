@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace skillforge::mpi {
+namespace skillforge::wire {
 namespace {
 
 class Writer {
@@ -92,4 +92,4 @@ Evaluation unpackEvaluation(const std::vector<char>& bytes) {
   return e;
 }
 
-}  // namespace skillforge::mpi
+}  // namespace skillforge::wire

@@ -1,4 +1,4 @@
-// What goes over MPI between the controller and a worker rank, as bytes: a work item (its id
+// What goes between the controller and a worker (an MPI rank, a child process), as bytes: a work item (its id
 // and the candidate) and its evaluation (fitness, failure, stop_run, the measured data).
 #pragma once
 
@@ -8,7 +8,7 @@
 
 #include <skillforge/skillforge.hpp>
 
-namespace skillforge::mpi {
+namespace skillforge::wire {
 
 std::vector<char> packItem(std::uint64_t id, const ParameterVector& x);
 void unpackItem(const std::vector<char>& bytes, std::uint64_t& id, ParameterVector& x);
@@ -16,4 +16,4 @@ void unpackItem(const std::vector<char>& bytes, std::uint64_t& id, ParameterVect
 std::vector<char> packEvaluation(const Evaluation& e);
 Evaluation unpackEvaluation(const std::vector<char>& bytes);
 
-}  // namespace skillforge::mpi
+}  // namespace skillforge::wire

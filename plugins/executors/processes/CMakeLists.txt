@@ -1,0 +1,1 @@
+skillforge_add_plugin(processes KIND executor SOURCES process_executor.cpp LIBRARIES skillforge_executors_common)
