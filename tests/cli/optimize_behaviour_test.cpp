@@ -240,6 +240,23 @@ TEST(OptimizeBehaviour, WithProcessesACrashFailsOneEvaluationAndTheRunGoesOn) {
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 51) << log;  // the header and all 50 evaluations
 }
 
+// ... and one that hangs is killed after the executor's timeout, that evaluation failed.
+TEST(OptimizeBehaviour, WithProcessesAHangIsKilledAfterTheTimeout) {
+  const auto dir = testDir();
+  const std::string src = kSourceDir;
+  const auto config = writeConfig(dir, "hang.cfg",
+      "name = \"hang\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
+      "simulator = { name = \"diverging\"; mode = \"hang\"; every = 17; };\n"
+      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
+      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
+      "budget = { evaluations = 20; };\nexecutor = { name = \"processes\"; processes = 2; timeout = 1.0; };\n");
+  const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string log = readFile(dir / "run" / "log.csv");
+  EXPECT_NE(log.find("took longer than the processes executor's timeout"), std::string::npos) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 21) << log;
+}
+
 // A plugin that crashes the process (a segfault in step()): the run cannot go on in that process,
 // but it ends with one line naming the plugin call and the signal, and log.csv keeps what was done.
 TEST(OptimizeBehaviour, ACrashInAPluginIsNamedAndTheLogKept) {
