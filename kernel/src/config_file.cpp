@@ -138,6 +138,33 @@ void checkType(const Value& value, const SettingSpec& spec) {
     }
 }
 
+// The first line (1-based) on which a string opens and does not close, or 0.
+int lineOfAnOpenString(const std::string& text) {
+  int line = 1;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      if (in_string) return line;
+      ++line;
+      continue;
+    }
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '#' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment, to the end of the line
+    } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+      for (i += 2; i + 1 < text.size() && !(text[i] == '*' && text[i + 1] == '/'); ++i) line += text[i] == '\n';
+      ++i;
+    }
+  }
+  return in_string ? line : 0;
+}
+
 }  // namespace
 
 Settings readConfigFile(const std::filesystem::path& file) {
@@ -149,6 +176,10 @@ Settings readConfigFile(const std::filesystem::path& file) {
   try {
     config.readString(source.text);
   } catch (const libconfig::ParseException& e) {
+    // libconfig reports a string left open where the parse gave up, lines later or at no line:
+    // the first line with an odd number of quotes (outside comments) is where it was opened.
+    if (const int open = lineOfAnOpenString(source.text); open > 0 && (e.getLine() <= 0 || open <= e.getLine()))
+      throw InputError(source.at(open).describe() + ": a string is not closed (a \" is missing on this line)");
     throw InputError(source.at(e.getLine()).describe() + ": " + e.getError() +
                      " (libconfig syntax: key = value; groups { }, lists ( ), arrays [ ])");
   }

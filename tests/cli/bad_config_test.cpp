@@ -137,3 +137,9 @@ TEST_F(BadConfig, ABoxTooWideToSearchIsRefusedAtItsLine) {
                                                   "  lower = -1e308; upper = 1e308; };\nalgorithm = \"random\";\n")), 2,
                      {"run.cfg:2", "too wide to search"});
 }
+
+TEST_F(BadConfig, AStringLeftOpenIsNamedAtItsOwnLine) {
+  // libconfig gave up lines later, at no line at all ("syntax error").
+  const auto r = runSkillforge("check " + cfg("# a comment with a \" in it\nname = \"x;\nseed = 1;\n" + good_rest));
+  expectOneLineError(r, 2, {"run.cfg:2: a string is not closed"});
+}
