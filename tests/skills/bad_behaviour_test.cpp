@@ -113,6 +113,11 @@ TEST_F(BadBehaviour, ASymmetryThatPairsNothing) {
   EXPECT_NE(e.find("the symmetry rlj3 = -1.000000 * llj3 pairs nothing"), std::string::npos) << e;
   EXPECT_NE(errorOf("slot", slots(kGood), "symmetry = ( { joint = \"rlj3\"; mirror = \"llj3\"; } );").find("unknown setting"),
             std::string::npos);
+  EXPECT_NE(errorOf("slot", slots(kGood), "symmetry = ( { joint = \"rlj3\"; mirrors = \"llj3\"; sgn = 1; } );")
+                .find("did you mean 'sign'?"),
+            std::string::npos);
+  EXPECT_NE(errorOf("slot", slots(kGood), "symmetry = ( { joint = \"rlj3\"; mirror = \"llj3\"; } );").find("did you mean 'mirrors'?"),
+            std::string::npos);
 }
 
 TEST_F(BadBehaviour, UnknownSelectionSetting) {

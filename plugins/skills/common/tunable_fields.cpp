@@ -10,6 +10,16 @@
 namespace skillforge::skills {
 namespace {
 
+// Whether one letter added, dropped or changed turns a into b (sgn -> sign).
+bool oneEditApart(const std::string& a, const std::string& b) {
+  if (a.size() > b.size()) return oneEditApart(b, a);
+  if (b.size() - a.size() > 1) return false;
+  std::size_t i = 0;
+  while (i < a.size() && a[i] == b[i]) ++i;
+  if (a.size() == b.size()) return a.compare(i + (i < a.size()), std::string::npos, b, i + (i < b.size()), std::string::npos) == 0;
+  return a.compare(i, std::string::npos, b, i + 1, std::string::npos) == 0;
+}
+
 int jointOrThrow(const Value& v) {
   if (const auto index = jointIndex(v.asString())) return static_cast<int>(*index);
   throw InputError(v.where.describe() + ": '" + v.path + "' names unknown joint '" + v.asString() +
@@ -77,9 +87,13 @@ TunableSelection::TunableSelection(std::vector<TunableField> fields, const Setti
   std::vector<Mirror> mirrors;
   for (const Value& group : settings.at("symmetry").items()) {
     for (const auto& [key, value] : group.members())
-      if (key != "joint" && key != "mirrors" && key != "sign")
-        throw InputError(value.where.describe() + ": unknown setting '" + value.path +
-                         "' in a symmetry (known: joint, mirrors, sign)");
+      if (key != "joint" && key != "mirrors" && key != "sign") {
+        std::string hint;
+        for (const char* known : {"joint", "mirrors", "sign"})
+          if (oneEditApart(key, known)) hint = std::string("; did you mean '") + known + "'?";
+        throw InputError(value.where.describe() + ": unknown setting '" + value.path + "' in a symmetry" + hint +
+                         " (known: joint, mirrors, sign)");
+      }
     const Value* sign = group.find("sign");
     if (sign && !sign->isNumber())
       throw InputError(sign->where.describe() + ": '" + sign->path + "' must be a number (1 or -1)");
