@@ -41,6 +41,7 @@ TEST_F(BadBehaviour, NegativeOrZeroDurations) {
             std::string::npos);
   EXPECT_NE(errorOf("slot", slots("<slot delta=\"-0.2\"/>")).find("delta=\"-0.2\""), std::string::npos);
   EXPECT_NE(errorOf("slot", slots("<slot/>")).find("<slot> needs delta=\"...\""), std::string::npos);
+  EXPECT_NE(errorOf("slot", slots("<slot delta=\"1e308\"/>")).find("of <slot> is more than an hour"), std::string::npos);
   EXPECT_NE(errorOf("step", "<behavior name=\"S\" type=\"StepBehavior\"><step timeout=\"-1\"/></behavior>").find("timeout=\"-1\""),
             std::string::npos);
   EXPECT_NE(errorOf("cpg", "<behavior name=\"C\" type=\"CPGBehavior\" period=\"0\" cycles=\"1\"/>").find("period=\"0\""),

@@ -81,6 +81,10 @@ double BehaviourXml::duration(const tinyxml2::XMLElement& element, const char* a
   if (!(v > 0))
     throw InputError(where(element) + ": " + attribute + "=\"" + numberText(v) + "\" of <" + element.Name() +
                      "> must be a positive number of seconds");
+  // An hour is longer than any match: more is a typo (1e308), which an optimizer would search.
+  if (v > 3600)
+    throw InputError(where(element) + ": " + attribute + "=\"" + numberText(v) + "\" of <" + element.Name() +
+                     "> is more than an hour (3600 s)");
   return v;
 }
 

@@ -128,9 +128,9 @@ class CpgModel final : public SkillModel {
     if (has_cycles == has_duration)
       throw InputError(xml.where(root) + ": a CPGBehavior needs either cycles=\"N\" or duration=\"seconds\"");
     if (has_cycles) {
-      const double cycles = xml.duration(root, "cycles", 0, true);
-      if (cycles != std::round(cycles))
-        throw InputError(xml.where(root) + ": cycles must be a whole number");
+      const double cycles = xml.number(root, "cycles", 0, true);
+      if (!(cycles >= 1) || cycles != std::round(cycles))
+        throw InputError(xml.where(root) + ": cycles must be a whole number, 1 or more");
       b.duration_s = cycles * b.period_s;
     } else {
       b.duration_s = xml.duration(root, "duration", 0, true);
