@@ -1,5 +1,5 @@
 # Tests of the Simbody plugin's internals against Simbody itself. Built like the plugin:
-# Debian's Simbody headers must not see -DNDEBUG (PLATFORM-NOTES), so this folder drops it.
+# Debian's Simbody headers must not see -DNDEBUG (docs/platform.md, item 1), so this folder drops it.
 find_package(Simbody 3.7 CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)

@@ -7,7 +7,7 @@ skillforge_add_plugin(simbody KIND simulator
   LIBRARIES ${Simbody_LIBRARIES} Eigen3::Eigen skillforge_simulators_common)
 target_include_directories(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${Simbody_INCLUDE_DIR})
 # Debian's Simbody is built without NDEBUG and some of its classes change layout with it: a
-# file compiled with -DNDEBUG against its headers crashes in realizeTopology() (PLATFORM-NOTES).
+# file compiled with -DNDEBUG against its headers crashes in realizeTopology() (docs/platform.md, item 1).
 # Eigen's own asserts are turned off instead, so the solver keeps its speed.
 foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" flags "${CMAKE_CXX_FLAGS_${config}}")

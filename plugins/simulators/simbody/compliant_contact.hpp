@@ -1,7 +1,7 @@
 // The reference mode's contact: Simbody's compliant (Hertz / Hunt-Crossley) contact forces,
 // integrated with a small step, instead of the fast mode's rigid contact rows.
 //
-// Shapes: only pairs Simbody supports (PLATFORM-NOTES item 3; unsupported pairs are silently
+// Shapes: only pairs Simbody supports (docs/platform.md, item 3; unsupported pairs are silently
 // ignored). The robot's boxes and head touch the floor as bricks and a sphere; the ball touches
 // the floor and the head as a sphere, and the feet and shanks through ellipsoids inscribed in
 // their boxes (brick-sphere is not supported). The robot does not touch itself.

@@ -1,7 +1,7 @@
 // The Simbody multibody system of one NAO and a ball: the model is built once per simulator
 // instance; experiments start from a copy of its default state.
 //
-// Simbody traps (../shared/PLATFORM-NOTES.md): every file including Simbody must be compiled
+// Simbody traps (docs/platform.md): every file including Simbody must be compiled
 // without -DNDEBUG and as C++17; this plugin's CMakeLists.txt sees to both.
 #pragma once
 

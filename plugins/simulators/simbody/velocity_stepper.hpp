@@ -1,5 +1,5 @@
 // The NAO's world advanced one 20 ms agent cycle at a time by a velocity-level time stepper on
-// Simbody's public API (PLATFORM-NOTES item 9). Two contact models:
+// Simbody's public API (docs/platform.md, item 9). Two contact models:
 //  - rigid (the fast mode): one step per cycle, like SimSpark's ODE, contacts as rows below;
 //  - compliant (the reference): Simbody's compliant contact forces (compliant_contact.hpp)
 //    in the unconstrained velocity, with small substeps and no contact rows.

@@ -1,5 +1,5 @@
 // What an agent exchanges with rcssserver3d on port 3100: perceptor messages in, effector
-// messages out (facts: ../shared/PLATFORM-NOTES.md and the captures' README).
+// messages out (facts: docs/platform.md and docs/simspark.md).
 #pragma once
 
 #include <array>
