@@ -113,7 +113,7 @@ void BehaviourXml::onlyChildren(const tinyxml2::XMLElement& parent, const char* 
                        ">; expected <" + allowed + ">");
 }
 
-void BehaviourXml::onlyAttributes(const tinyxml2::XMLElement& element, std::initializer_list<const char*> allowed) const {
+void BehaviourXml::onlyAttributes(const tinyxml2::XMLElement& element, const std::vector<const char*>& allowed) const {
   for (const auto* a = element.FirstAttribute(); a; a = a->Next()) {
     bool known = false;
     std::string list;

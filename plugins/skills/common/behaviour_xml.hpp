@@ -4,8 +4,8 @@
 
 #include <cstddef>
 #include <memory>
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <tinyxml2.h>
 
@@ -43,7 +43,7 @@ class BehaviourXml {
   void onlyChildren(const tinyxml2::XMLElement& parent, const char* allowed) const;
   // Throws InputError (file:line) for an attribute not in `allowed`: a typo (kpp="3") would
   // otherwise be ignored without a word.
-  void onlyAttributes(const tinyxml2::XMLElement& element, std::initializer_list<const char*> allowed) const;
+  void onlyAttributes(const tinyxml2::XMLElement& element, const std::vector<const char*>& allowed) const;
 
  private:
   std::string file_;

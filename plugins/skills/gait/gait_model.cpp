@@ -182,14 +182,9 @@ class GaitModel final : public SkillModel {
     const auto* g = root.FirstChildElement("gait");
     if (!g) throw InputError(xml.where(root) + ": a GaitBehavior needs a <gait .../> element");
     if (g->NextSiblingElement("gait")) throw InputError(xml.where(*g->NextSiblingElement("gait")) + ": a second <gait>");
-    for (const auto* attribute = g->FirstAttribute(); attribute; attribute = attribute->Next()) {
-      const std::string name = attribute->Name();
-      if (std::none_of(attributes().begin(), attributes().end(), [&](const GaitAttribute& a) { return name == a.name; })) {
-        std::string list;
-        for (const auto& a : attributes()) list += std::string(list.empty() ? "" : ", ") + a.name;
-        throw InputError(xml.where(*g) + ": <gait> has no attribute '" + name + "' (it has: " + list + ")");
-      }
-    }
+    std::vector<const char*> names;
+    for (const auto& a : attributes()) names.push_back(a.name);
+    xml.onlyAttributes(*g, names);
     for (const auto& a : attributes()) {
       const double v = xml.number(*g, a.name, a.get(b));
       if (v < a.lower || v > a.upper)
