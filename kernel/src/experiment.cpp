@@ -205,6 +205,9 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const Exper
     data.failure = e.what();
   }
   try {
+    // The times first: a diverged simulator refuses its ground truth (the kernel's guard throws).
+    data.simulation_time_s = sim.perception().time_s - start_time;
+    if (behaviour_start) data.behaviour_duration_s = sim.perception().time_s - *behaviour_start;  // cut short
     const GroundTruth final_truth = sim.groundTruth();
     if (data.failure.empty() || std::isfinite(final_truth.torso_position_m.x)) {
       data.agent_final_position_m = final_truth.torso_position_m;
@@ -212,8 +215,6 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const Exper
       data.ball_final_position_m = final_truth.ball_position_m;
       data.fell = data.fell || final_truth.fallen;
     }
-    data.simulation_time_s = sim.perception().time_s - start_time;
-    if (behaviour_start) data.behaviour_duration_s = sim.perception().time_s - *behaviour_start;  // cut short
   } catch (const std::exception& e) {
     if (data.failure.empty()) data.failure = e.what();
   }
