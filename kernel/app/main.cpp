@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-
 #include "commands.hpp"
 #include "crash_report.hpp"
 #include "nearest_name.hpp"

@@ -132,13 +132,14 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
       for (const auto& spec : known) job_keys.push_back(spec.key);
       for (const auto* schema : {&algorithm_schema, &skill_schema})
         for (const auto& spec : *schema) plugin_keys.push_back(spec.key);
+      const bool near_a_job_key = !nearestName(key, job_keys).empty();  // then the job's own error says so
       // A thesis-style optimizer key with no algorithm to give it to.
-      if (inSchema(known, "algorithm") && !config.find("algorithm") && nearestName(key, job_keys).empty())
+      if (inSchema(known, "algorithm") && !config.find("algorithm") && !near_a_job_key)
         throw InputError(config.at(key).where.describe() + ": unknown setting '" + key +
                          "', and the config names no algorithm: an optimizer's setting given at the top level needs "
                          "algorithm = \"<name>\"; (skillforge plugins lists the optimizers)");
       const std::string near = nearestName(key, plugin_keys);
-      if (!near.empty() && nearestName(key, job_keys).empty())
+      if (!near.empty() && !near_a_job_key)
         throw InputError(config.at(key).where.describe() + ": unknown setting '" + key + "'; did you mean '" + near +
                          "' (a setting of the " + (inSchema(algorithm_schema, near) ? "algorithm" : "skill model") +
                          ", which may be given at the top level)?");
