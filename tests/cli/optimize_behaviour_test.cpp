@@ -179,6 +179,19 @@ TEST(OptimizeBehaviour, ALongerBudgetIsGivenExplicitly) {
   EXPECT_EQ(readFile(dir / "run" / "log.csv"), readFile(dir / "whole" / "log.csv"));
 }
 
+// A run on the fault fixture simulator (tests/fixtures/plugins/diverging_simulator.cpp), which
+// breaks in the experiments whose seed is a multiple of `every`: `mode` "nan", "throw", "crash" or
+// "hang"; `executor` is the executor group's settings.
+std::string faultConfig(const fs::path& dir, const std::string& name, const std::string& mode, int every,
+                        const std::string& algorithm, int evaluations, const std::string& executor) {
+  return writeConfig(dir, name + ".cfg",
+      "name = \"" + name + "\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
+      "simulator = { name = \"diverging\"; mode = \"" + mode + "\"; every = " + std::to_string(every) + "; };\n"
+      "behaviour = { file = \"" + std::string(kSourceDir) + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
+      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"" + algorithm + "\";\n"
+      "budget = { evaluations = " + std::to_string(evaluations) + "; };\nexecutor = { " + executor + " };\n");
+}
+
 // A simulation that diverges (its state turns to NaN, or its step throws, as a physics library
 // that blows up does) fails that evaluation, named in the log, and the run goes on: on the
 // serial and the threads executor alike, with the same log (the mpi one: mpi_executor_test.sh).
@@ -186,15 +199,10 @@ class DivergingSimulation : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
   const auto dir = testDir();
-  const std::string src = kSourceDir;
   const auto config = [&](const std::string& executor) {
-    return writeConfig(dir, executor + ".cfg",
-        "name = \"dv\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
-        "simulator = { name = \"diverging\"; mode = \"" + GetParam() + "\"; every = 3; };\n"
-        "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
-        "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
-        "budget = { evaluations = 12; };\nexecutor = { name = \"" + executor + "\";" +
-        (executor == "threads" ? " threads = 2;" : executor == "processes" ? " processes = 2;" : "") + " };\n");
+    return faultConfig(dir, executor, GetParam(), 3, "random", 12,
+                       "name = \"" + executor + "\";" +
+                           (executor == "threads" ? " threads = 2;" : executor == "processes" ? " processes = 2;" : ""));
   };
   std::string serial_log;
   for (const std::string executor : {"serial", "threads", "processes"}) {
@@ -222,13 +230,7 @@ INSTANTIATE_TEST_SUITE_P(Faults, DivergingSimulation, ::testing::Values("nan", "
 // only, named with the plugin call and the signal, and the run ends normally.
 TEST(OptimizeBehaviour, WithProcessesACrashFailsOneEvaluationAndTheRunGoesOn) {
   const auto dir = testDir();
-  const std::string src = kSourceDir;
-  const auto config = writeConfig(dir, "crash.cfg",
-      "name = \"crash\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
-      "simulator = { name = \"diverging\"; mode = \"crash\"; every = 17; };\n"
-      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
-      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
-      "budget = { evaluations = 50; };\nexecutor = { name = \"processes\"; processes = 2; };\n");
+  const auto config = faultConfig(dir, "crash", "crash", 17, "random", 50, "name = \"processes\"; processes = 2;");
   const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string log = readFile(dir / "run" / "log.csv");
@@ -243,13 +245,7 @@ TEST(OptimizeBehaviour, WithProcessesACrashFailsOneEvaluationAndTheRunGoesOn) {
 // ... and one that hangs is killed after the executor's timeout, that evaluation failed.
 TEST(OptimizeBehaviour, WithProcessesAHangIsKilledAfterTheTimeout) {
   const auto dir = testDir();
-  const std::string src = kSourceDir;
-  const auto config = writeConfig(dir, "hang.cfg",
-      "name = \"hang\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
-      "simulator = { name = \"diverging\"; mode = \"hang\"; every = 17; };\n"
-      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
-      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"random\";\n"
-      "budget = { evaluations = 20; };\nexecutor = { name = \"processes\"; processes = 2; timeout = 1.0; };\n");
+  const auto config = faultConfig(dir, "hang", "hang", 17, "random", 20, "name = \"processes\"; processes = 2; timeout = 1.0;");
   const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string log = readFile(dir / "run" / "log.csv");
@@ -261,13 +257,7 @@ TEST(OptimizeBehaviour, WithProcessesAHangIsKilledAfterTheTimeout) {
 // but it ends with one line naming the plugin call and the signal, and log.csv keeps what was done.
 TEST(OptimizeBehaviour, ACrashInAPluginIsNamedAndTheLogKept) {
   const auto dir = testDir();
-  const std::string src = kSourceDir;
-  const auto config = writeConfig(dir, "crash.cfg",
-      "name = \"crash\";\nseed = 1;\nplugins = [\"" + std::string(kFixturePluginDir) + "/skillforge_simulator_diverging.so\"];\n"
-      "simulator = { name = \"diverging\"; mode = \"crash\"; every = 3; };\n"
-      "behaviour = { file = \"" + src + "/behaviors/side_kick_left.xml\"; slots = [\"strike\"]; };\n"
-      "objective = \"sideKick\";\nexperiment = { numExp = 1; waitAfter = 0.5; };\nalgorithm = \"hcr\";\n"
-      "budget = { evaluations = 12; };\nexecutor = { name = \"threads\"; threads = 2; };\n");
+  const auto config = faultConfig(dir, "crash", "crash", 3, "hcr", 12, "name = \"threads\"; threads = 2;");
   const auto r = runSkillforge("optimize '" + config + "' --out '" + (dir / "run").string() + "'");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("skillforge: crashed: Segmentation fault in simulator 'diverging' step()"), std::string::npos) << r.err;
