@@ -89,7 +89,10 @@ class ProcessExecutor final : public Executor {
         c.errors.append(errors.begin(), errors.end());
         const bool late = std::chrono::steady_clock::now() - c.started > std::chrono::duration<double>(timeout_s_);
         if (late) ::kill(c.pid, SIGKILL);
-        if (c.result_fd >= 0 || c.error_fd >= 0) { if (!late) { ++it; continue; } }
+        if (!late && (c.result_fd >= 0 || c.error_fd >= 0)) {  // still running
+          ++it;
+          continue;
+        }
         int status = 0;
         ::waitpid(c.pid, &status, 0);
         if (c.result_fd >= 0) ::close(c.result_fd);
