@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(SkillForge VERSION 0.5.0 LANGUAGES CXX
+project(SkillForge VERSION 0.6.0 LANGUAGES CXX
         DESCRIPTION "Optimize and plan soccer skills for simulated NAO humanoids")
 
 # C++17: Simbody 3.7's headers do not compile as C++20 (docs/platform.md, item 2).

@@ -24,5 +24,6 @@ add_subdirectory(simulators/simspark)
 add_subdirectory(simulators/ode)  # optional: needs libode-dev
 add_subdirectory(search/astar)
 add_subdirectory(search/greedy)
+add_subdirectory(search/arastar)
 add_subdirectory(objectives/kick_to_point)
 add_subdirectory(objectives/walk)

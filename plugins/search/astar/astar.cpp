@@ -11,7 +11,7 @@ class AStar final : public skillforge::SearchMethod {
   }
   explicit AStar(const skillforge::SearchMethodContext& c) : weight_(c.settings.real("weight")) {}
   skillforge::SearchResult solve(skillforge::SearchProblem& problem, const skillforge::SearchLimits& limits) override {
-    return skillforge::search::bestFirst<true>(problem, limits, weight_);
+    return skillforge::search::bestFirst(problem, limits, {true, weight_});
   }
 
  private:

@@ -1,26 +1,66 @@
-// Best-first search over the SDK's SearchProblem, shared by `astar` (f = g + h) and `greedy`
-// (f = h). An indexed binary heap with lazy deletion: a state reached again more cheaply is
-// pushed again and its stale entry skipped when popped; states are told apart by the problem's
-// key. When a limit cuts the search off, or the open list runs dry (the goal is unreachable),
-// the answer is the path to the expanded state nearest the goal (lowest h), as the thesis's
-// planner did (§4.3.4).
+// Best-first search over the SDK's SearchProblem, shared by `astar` (f = g + w h), `greedy`
+// (f = h) and `arastar` (weighted A* repeated with falling weights). A binary heap with lazy
+// deletion: a state reached again more cheaply is pushed again and its stale entry skipped
+// when popped; states are told apart by the problem's key, in one open-addressing table.
+// A key closed before is opened again when it is reached more cheaply, so an inconsistent
+// heuristic still gives the cheapest plan, and A* finds the same cost a uniform-cost search
+// over the same keys finds. When a limit cuts the search off, or the open list runs dry (the
+// goal is unreachable), the answer is the path to the expanded state nearest the goal (lowest
+// h), as the thesis's planner did (§4.3.4).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <queue>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include <skillforge/skillforge.hpp>
 
 namespace skillforge::search {
 
-// f = g + weight * h with UseCost (weight 1: A*; above 1: weighted A*, quicker, its plans at
-// most `weight` times the cheapest's cost), f = h without.
-template <bool UseCost>
-SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits, double weight = 1.0) {
+// Per key: the cheapest g seen and whether that state was expanded.
+class KeyTable {
+ public:
+  struct Slot {
+    std::uint64_t key;
+    double g;
+    bool used, closed;
+  };
+  KeyTable() : slots_(1 << 12) {}
+  // The slot of `key`, made (unused g = infinity) if new.
+  Slot& at(std::uint64_t key) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    Slot& s = find(slots_, key);
+    if (!s.used) s = {key, std::numeric_limits<double>::infinity(), true, false}, ++size_;
+    return s;
+  }
+
+ private:
+  static Slot& find(std::vector<Slot>& slots, std::uint64_t key) {
+    const std::size_t mask = slots.size() - 1;
+    std::size_t i = (key * 0x9E3779B97F4A7C15ULL) >> 20 & mask;
+    while (slots[i].used && slots[i].key != key) i = (i + 1) & mask;
+    return slots[i];
+  }
+  void grow() {
+    std::vector<Slot> bigger(slots_.size() * 2);
+    for (const Slot& s : slots_)
+      if (s.used) find(bigger, s.key) = s;
+    slots_.swap(bigger);
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
+struct BestFirstOptions {
+  bool use_cost = true;  // f = g + weight h; false: f = h (greedy)
+  double weight = 1.0;   // 1: A*; above 1: weighted A*, its plans at most `weight` times the cheapest
+  // States whose g + h reach this cannot lead to a plan cheaper than one already found.
+  double prune_at = std::numeric_limits<double>::infinity();
+};
+
+inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits, const BestFirstOptions& options) {
   struct Node {
     StateId state;
     std::int64_t parent;
@@ -33,53 +73,62 @@ SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits, doubl
     bool operator<(const Entry& o) const { return f != o.f ? f > o.f : (h != o.h ? h > o.h : node > o.node); }
   };
   const auto started = std::chrono::steady_clock::now();
+  const bool timed = limits.max_time_s < std::numeric_limits<double>::infinity();
+  const auto priority = [&](double g, double h) { return options.use_cost ? g + options.weight * h : h; };
   std::vector<Node> nodes;
-  nodes.reserve(std::min<std::size_t>(limits.max_expansions * 8 + 1, 1 << 22));
-  std::priority_queue<Entry> open;
-  std::unordered_map<std::uint64_t, double> best_g;  // by key: the cheapest g seen
-  std::unordered_set<std::uint64_t> closed;
-  best_g.reserve(1 << 16);
+  std::vector<Entry> heap_storage;
+  heap_storage.reserve(1 << 12);
+  std::priority_queue<Entry> open(std::less<Entry>(), std::move(heap_storage));
+  KeyTable table;
 
   const StateId start = problem.initial();
   nodes.push_back({start, -1, 0, 0.0, problem.heuristic(start)});
-  open.push({UseCost ? weight * nodes[0].h : nodes[0].h, nodes[0].h, 0});
-  best_g[problem.key(start)] = 0.0;
+  open.push({priority(0.0, nodes[0].h), nodes[0].h, 0});
+  table.at(problem.key(start)).g = 0.0;
 
   SearchResult result;
+  result.stop = SearchStop::Exhausted;
   std::size_t nearest = 0, goal = SIZE_MAX;
   std::vector<Successor> successors;
   while (!open.empty()) {
     const Entry top = open.top();
     open.pop();
     const Node node = nodes[top.node];
-    const std::uint64_t key = problem.key(node.state);
-    if (closed.count(key)) continue;  // a stale entry: reached more cheaply before
-    closed.insert(key);
+    KeyTable::Slot& slot = table.at(problem.key(node.state));
+    if (slot.closed || node.g > slot.g) continue;  // a stale entry: reached more cheaply since
+    slot.closed = true;
     if (node.h < nodes[nearest].h) nearest = top.node;
     if (problem.isGoal(node.state)) {
       goal = top.node;
+      result.stop = SearchStop::Goal;
       break;
     }
-    if (result.expansions >= limits.max_expansions) break;
-    if ((result.expansions & 255) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > limits.max_time_s)
+    if (result.expansions >= limits.max_expansions) {
+      result.stop = SearchStop::Expansions;
       break;
+    }
+    if (timed && (result.expansions & 255) == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > limits.max_time_s) {
+      result.stop = SearchStop::Time;
+      break;
+    }
     ++result.expansions;
     successors.clear();
     problem.successors(node.state, successors);
     for (const Successor& s : successors) {
       const double g = node.g + s.cost;
-      const std::uint64_t k = problem.key(s.state);
-      if (closed.count(k)) continue;
-      const auto seen = best_g.find(k);
-      if (seen != best_g.end() && seen->second <= g) continue;
-      best_g[k] = g;
+      KeyTable::Slot& seen = table.at(problem.key(s.state));
+      if (seen.g <= g) continue;
       const double h = problem.heuristic(s.state);
+      if (g + h >= options.prune_at) continue;
+      seen.g = g;
+      seen.closed = false;  // reached more cheaply than when it was expanded: expand it again
       nodes.push_back({s.state, static_cast<std::int64_t>(top.node), s.action, g, h});
-      open.push({UseCost ? g + weight * h : h, h, nodes.size() - 1});
+      open.push({priority(g, h), h, nodes.size() - 1});
     }
   }
   result.reached_goal = goal != SIZE_MAX;
+  if (result.reached_goal && options.use_cost) result.suboptimality_bound = options.weight;
   std::size_t at = result.reached_goal ? goal : nearest;
   result.cost = nodes[at].g;
   std::vector<std::size_t> path;

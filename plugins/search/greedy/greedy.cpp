@@ -8,7 +8,7 @@ class Greedy final : public skillforge::SearchMethod {
   static skillforge::SettingsSchema schema() { return {}; }
   explicit Greedy(const skillforge::SearchMethodContext&) {}
   skillforge::SearchResult solve(skillforge::SearchProblem& problem, const skillforge::SearchLimits& limits) override {
-    return skillforge::search::bestFirst<false>(problem, limits);
+    return skillforge::search::bestFirst(problem, limits, {false});
   }
 };
 }  // namespace
