@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "config_file.hpp"
 #include "plugin_objects.hpp"
@@ -29,7 +30,7 @@ SettingsSchema PlanJob::schema() {
       listSetting("plugins", Value::Type::String, {}, "plugin files to load besides the search path"),
       requiredSetting("domain", Value(""), "the planning domain file (relative to this config)"),
       {"search", Value::group(), "the search plugin: { name = \"astar\" | \"greedy\"; } (default astar)"},
-      {"limits", Value::group(), "{ maxExpansions = 100000; maxTime = 1.0; } (s)"},
+      {"limits", Value::group(), "{ maxExpansions = 100000; maxTime = 0; } (maxTime in s, 0: no wall-clock limit)"},
       requiredSetting("start", Value::group(), "{ x; y; theta; previous = \"Front\" (optional) }"),
       {"ball", Value::group(), "{ x; y; } where the ball is (default: the goal, 0.5 m ahead)"},
       requiredSetting("goal", Value::group(),
@@ -37,6 +38,7 @@ SettingsSchema PlanJob::schema() {
       listSetting("obstacles", Value::Type::List, {}, "obstacle centres: ( [x, y], ... )"),
       {"obstacleRadius", Value(1.0), "how far an obstacle penalizes states, m (eq. 4.7's r)", 0.01, 100},
       {"obstacleWeight", Value(1.0), "the penalty's weight against the normalized time", 0, 1e6},
+      {"obstacleClearance", Value(0.0), "no state and no move between states nearer an obstacle than this, m (0: none)", 0, 100},
       {"switchCost", Value(0.0), "seconds a change of action costs on top of its time (a change of walk is where walks fall)", 0, 1e3},
       {"heuristic", Value("time"), "\"time\" (never overestimates: A* plans are the cheapest) or \"thesis\" (eq. 4.5-4.6)"},
       {"seed", Value(1), "the seed of an execution's noise (--execute)", 0},
@@ -100,11 +102,20 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
     if (!o.is(Value::Type::List) || o.items().size() != 2 || !o.items()[0].isNumber() || !o.items()[1].isNumber())
       throw InputError(o.where.describe() + ": an obstacle is [x, y] (metres)");
     const PlanPoint p{o.items()[0].asFloat(), o.items()[1].asFloat()};
-    if (std::hypot(p.x_m - spec_.goal.x_m, p.y_m - spec_.goal.y_m) < kInsideObstacle_m)
+    const double from_goal = std::hypot(p.x_m - spec_.goal.x_m, p.y_m - spec_.goal.y_m);
+    if (from_goal < kInsideObstacle_m)
       throw InputError(goal_group.where.describe() + ": the goal is inside the obstacle at " + o.where.describe() +
                        " (within 0.3 m of its centre); move the goal or the obstacle");
+    if (from_goal < config.real("obstacleClearance")) {
+      std::ostringstream text;
+      text << goal_group.where.describe() << ": the goal is " << from_goal << " m from the obstacle at "
+           << o.where.describe() << ", inside obstacleClearance = " << config.real("obstacleClearance")
+           << " m; move the goal or lower the clearance";
+      throw InputError(text.str());
+    }
     spec_.obstacles.push_back(p);
   }
+  spec_.obstacle_clearance_m = config.real("obstacleClearance");
   spec_.obstacle_radius_m = config.real("obstacleRadius");
   spec_.obstacle_weight = config.real("obstacleWeight");
   spec_.switch_cost_s = config.real("switchCost");
@@ -120,9 +131,9 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
 
   const Settings limits = applySchema(config.at("limits"), {
       {"maxExpansions", Value(100000), "states expanded at most", 1, 100000000},
-      {"maxTime", Value(1.0), "seconds at most", 1e-6, 3600}}, "the limits");
+      {"maxTime", Value(0.0), "wall-clock seconds at most, a safety net (0: none, so the same problem gives the same plan on any machine)", 0, 3600}}, "the limits");
   limits_.max_expansions = static_cast<std::size_t>(limits.integer("maxExpansions"));
-  limits_.max_time_s = limits.real("maxTime");
+  if (limits.real("maxTime") > 0) limits_.max_time_s = limits.real("maxTime");
 
   Value search = config.at("search");
   if (!search.find("name")) search.set("name", Value("astar"));
@@ -130,15 +141,47 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
   method_ = makeSearchMethod(*search_.plugin, SearchMethodContext{search_.settings});
 }
 
+namespace {
+
+std::string stopReason(const SearchResult& r, const SearchLimits& limits) {
+  std::ostringstream text;
+  switch (r.stop) {
+    case SearchStop::Goal: return "";
+    case SearchStop::Expansions:
+      text << "limits.maxExpansions = " << limits.max_expansions << " ran out before the goal; raise it";
+      return text.str();
+    case SearchStop::Time:
+      text << "limits.maxTime = " << limits.max_time_s << " s ran out before the goal; raise it or set it to 0";
+      return text.str();
+    case SearchStop::Exhausted: break;
+  }
+  return "no sequence of the domain's actions reaches the goal within the tolerances (every reachable state was tried)";
+}
+
+// JSON has no infinity: null says "none" (no obstacle) or "unknown" (greedy's bound).
+nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+double millisecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
 PlanOutcome PlanJob::plan(const PlanningSpec& spec) const {
+  PlanOutcome out;
+  const auto made = std::chrono::steady_clock::now();
   PlanningProblem problem(domain_, spec);
+  out.setup_ms = millisecondsSince(made);
   const auto started = std::chrono::steady_clock::now();
   const SearchResult result = method_->solve(problem, limits_);
-  PlanOutcome out;
-  out.planning_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  out.planning_time_ms = millisecondsSince(started);
   out.reached_goal = result.reached_goal;
+  out.stop_reason = result.reached_goal ? "" : stopReason(result, limits_);
   out.expanded = result.expansions;
   out.cost = result.cost;
+  out.suboptimality_bound = result.suboptimality_bound;
+  out.position_tolerance_m = problem.positionTolerance_m();
+  out.orientation_tolerance_deg = problem.orientationTolerance_deg();
   for (const StateId id : result.states) out.poses.push_back(problem.state(id).agent);
   for (const ActionId a : result.actions) {
     out.actions.push_back(domain_.actions.at(a).name);
@@ -147,6 +190,7 @@ PlanOutcome PlanJob::plan(const PlanningSpec& spec) const {
   out.final_pose = out.poses.empty() ? spec.start : out.poses.back();
   out.position_error_m = std::hypot(out.final_pose.x_m - spec.goal.x_m, out.final_pose.y_m - spec.goal.y_m);
   out.orientation_error_deg = headingDifference(out.final_pose.theta_deg, spec.goal.theta_deg);
+  out.clearance_m = pathClearance(out.poses, spec.obstacles);
   return out;
 }
 
@@ -157,7 +201,14 @@ nlohmann::ordered_json toJson(const PlanOutcome& o) {
           {"position_error_m", o.position_error_m},
           {"orientation_error_deg", o.orientation_error_deg},
           {"reached_goal", o.reached_goal},
+          {"stop_reason", o.stop_reason},
+          {"cost", o.cost},
+          {"suboptimality_bound", finiteOrNull(o.suboptimality_bound)},
+          {"clearance_m", finiteOrNull(o.clearance_m)},
+          {"position_tolerance_m", o.position_tolerance_m},
+          {"orientation_tolerance_deg", o.orientation_tolerance_deg},
           {"expanded", o.expanded},
+          {"setup_ms", o.setup_ms},
           {"planning_time_ms", o.planning_time_ms}};
 }
 

@@ -29,9 +29,14 @@ struct PlanOutcome {
   PlanPose final_pose;
   double position_error_m = 0, orientation_error_deg = 0;
   bool reached_goal = false;
+  std::string stop_reason;  // why the search stopped short of the goal (empty when it reached it)
   std::size_t expanded = 0;
-  double planning_time_ms = 0;
-  double cost = 0;
+  double setup_ms = 0;          // making the problem
+  double planning_time_ms = 0;  // the search's own time
+  double cost = 0;              // in the planner's units (eq. 4.4 + 4.8)
+  double suboptimality_bound = 1;  // the cost is at most this x the cheapest (infinite: unknown)
+  double clearance_m = 0;       // the least distance of the path to an obstacle (infinite: none)
+  double position_tolerance_m = 0, orientation_tolerance_deg = 0;  // as used (after goal.adaptive)
 };
 
 class PlanJob {
@@ -50,6 +55,7 @@ class PlanJob {
   const PlanningSpec& spec() const { return spec_; }
   const PlanningDomain& domain() const { return domain_; }
   std::string searchName() const { return search_.plugin->info().name; }
+  const SearchLimits& limits() const { return limits_; }
 
  private:
   std::string name_;

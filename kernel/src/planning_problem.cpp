@@ -9,15 +9,26 @@ namespace skillforge::kernel {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kSectors = 36;
+constexpr double kSector_deg = 360.0 / kSectors;
 constexpr double kHasBallDistance_m = 0.3, kHasBallBearing_deg = 30, kAlignedBearing_deg = 10;
 
-double distance(double ax, double ay, double bx, double by) { return std::hypot(ax - bx, ay - by); }
+// Field distances never overflow: sqrt is several times quicker than hypot in the search's loop.
+double distance(double ax, double ay, double bx, double by) { return std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by)); }
 
 double normalizeHeading(double deg) {
   deg = std::fmod(deg, 360.0);
   if (deg > 180) deg -= 360;
   if (deg <= -180) deg += 360;
   return deg;
+}
+
+// headingDifference for headings already in [-180, 180]: no fmod in the heuristic's loop.
+double nearHeadingDifference(double a_deg, double b_deg) {
+  double d = a_deg - b_deg;
+  if (d > 180) d -= 360;
+  if (d < -180) d += 360;
+  return std::abs(d);
 }
 
 // The ball's bearing from the agent's heading, degrees.
@@ -41,6 +52,21 @@ double obstaclesPenalty(const PlanPoint& at, const std::vector<PlanPoint>& obsta
 
 double headingDifference(double a_deg, double b_deg) { return std::abs(normalizeHeading(a_deg - b_deg)); }
 
+double segmentDistance(const PlanPoint& a, const PlanPoint& b, const PlanPoint& p) {
+  const double vx = b.x_m - a.x_m, vy = b.y_m - a.y_m, length2 = vx * vx + vy * vy;
+  const double t = length2 > 0 ? std::clamp(((p.x_m - a.x_m) * vx + (p.y_m - a.y_m) * vy) / length2, 0.0, 1.0) : 0.0;
+  return distance(a.x_m + t * vx, a.y_m + t * vy, p.x_m, p.y_m);
+}
+
+double pathClearance(const std::vector<PlanPose>& path, const std::vector<PlanPoint>& obstacles) {
+  double nearest = INFINITY;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const PlanPoint a{path[i].x_m, path[i].y_m}, b = i + 1 < path.size() ? PlanPoint{path[i + 1].x_m, path[i + 1].y_m} : a;
+    for (const PlanPoint& o : obstacles) nearest = std::min(nearest, segmentDistance(a, b, o));
+  }
+  return nearest;
+}
+
 PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpec& spec)
     : domain_(domain), spec_(spec) {
   double slowest_speed = INFINITY, slowest_turn = INFINITY;
@@ -55,6 +81,26 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
       fastest_turn_deg_s_ = std::max(fastest_turn_deg_s_, turn / a.time_s);
     }
     combined_moves_ = combined_moves_ || (d > 0 && turn > 0);
+  }
+  // Per sector of headings phi (from the bearing), the most any walk gains towards the goal:
+  // v cos(phi + its direction), at its largest over the sector.
+  slowness_s_m_.assign(kSectors, INFINITY);
+  for (int k = 0; k < kSectors; ++k) {
+    const double lo = -180 + k * kSector_deg, hi = lo + kSector_deg;
+    double gain = 0;
+    for (const PlanAction& a : domain.actions) {
+      const double d = std::hypot(a.dx_m, a.dy_m);
+      if (d <= 0 || a.dtheta_deg != 0) continue;
+      const double direction = std::atan2(a.dy_m, a.dx_m) * 180 / kPi;
+      // The walk heads straight at the goal when phi = -direction; otherwise the sector's
+      // nearest edge is its best.
+      const double best = -direction, from_lo = normalizeHeading(best - lo);
+      const double off = from_lo >= 0 && from_lo <= kSector_deg
+                             ? 0.0
+                             : std::min(headingDifference(best, lo), headingDifference(best, hi));
+      gain = std::max(gain, d / a.time_s * std::cos(off * kPi / 180));
+    }
+    if (gain > 0) slowness_s_m_[std::size_t(k)] = 1 / gain;
   }
   State start;
   start.agent = spec.start;
@@ -85,7 +131,9 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
 }
 
 StateId PlanningProblem::initial() {
-  states_.clear();
+  // A search that restarts (anytime A*) calls this again and may keep states of its earlier
+  // runs: they stay valid, and the start is always state 0.
+  if (!states_.empty()) return 0;
   State start;
   start.agent = spec_.start;
   start.agent.theta_deg = normalizeHeading(start.agent.theta_deg);
@@ -124,6 +172,7 @@ void PlanningProblem::successors(StateId id, std::vector<Successor>& out) {
     next.ball.x_m += a.ball_dx_m * c - a.ball_dy_m * sn;
     next.ball.y_m += a.ball_dx_m * sn + a.ball_dy_m * c;
     next.last_action = static_cast<std::int32_t>(k);
+    if (!keepsClear({s.agent.x_m, s.agent.y_m}, {next.agent.x_m, next.agent.y_m})) continue;
     const bool switches = s.last_action >= 0 && static_cast<std::size_t>(s.last_action) != k;
     const double cost = normalizedCost(a.time_s + (switches ? spec_.switch_cost_s : 0.0), reference_time_s_) +
                         spec_.obstacle_weight *
@@ -131,6 +180,16 @@ void PlanningProblem::successors(StateId id, std::vector<Successor>& out) {
     states_.push_back(next);
     out.push_back({static_cast<StateId>(states_.size() - 1), static_cast<ActionId>(k), cost});
   }
+}
+
+bool PlanningProblem::keepsClear(const PlanPoint& from, const PlanPoint& to) const {
+  if (spec_.obstacle_clearance_m <= 0) return true;
+  for (const PlanPoint& o : spec_.obstacles) {
+    const double now = distance(from.x_m, from.y_m, o.x_m, o.y_m);
+    // Never nearer than the clearance; from inside it, never nearer than now (only away).
+    if (segmentDistance(from, to, o) < std::min(spec_.obstacle_clearance_m, now) - 1e-12) return false;
+  }
+  return true;
 }
 
 double PlanningProblem::stagedDistance(const State& s) const {
@@ -156,7 +215,32 @@ double PlanningProblem::heuristic(StateId id) {
   const double turn_s = fastest_turn_deg_s_ > 0 ? turn / fastest_turn_deg_s_ : 0.0;
   // Walking and turning are different actions, so their times add; an action doing both
   // could overlap them, then only the longer is a safe bound.
-  return normalizedCost(combined_moves_ ? std::max(walk_s, turn_s) : walk_s + turn_s, reference_time_s_);
+  double time_s = combined_moves_ ? std::max(walk_s, turn_s) : walk_s + turn_s;
+  if (!combined_moves_ && !spec_.ball_goal && d > 0 && fastest_turn_deg_s_ > 0)
+    time_s = std::max(time_s, walkAndTurnTime_s(s, d));
+  return normalizedCost(time_s, reference_time_s_);
+}
+
+// A plan walks with headings that bring it nearer the goal at some rate, and it must turn from
+// its heading to them and from them to the goal's. Take the heading phi of its walks that nears
+// the goal fastest: the plan turns at least from the heading to phi and on to the goal's (less
+// the tolerance), and walks at most at phi's rate. The least of that over all phi (sector by
+// sector, each at its most favourable) never exceeds the plan's time.
+double PlanningProblem::walkAndTurnTime_s(const State& s, double distance_m) const {
+  const double bearing = std::atan2(spec_.goal.y_m - s.agent.y_m, spec_.goal.x_m - s.agent.x_m) * 180 / kPi;
+  const double heading = normalizeHeading(s.agent.theta_deg - bearing);
+  const double goal_heading = normalizeHeading(spec_.goal.theta_deg - bearing);
+  const double half = kSector_deg / 2, tolerance = spec_.orientation_tolerance_deg;
+  double least = INFINITY;
+  for (int k = 0; k < kSectors; ++k) {
+    const double slowness = slowness_s_m_[std::size_t(k)];
+    if (!std::isfinite(slowness)) continue;
+    const double centre = -180 + (k + 0.5) * kSector_deg;
+    const double turn = std::max(0.0, nearHeadingDifference(heading, centre) - half) +
+                        std::max(0.0, nearHeadingDifference(centre, goal_heading) - tolerance - half);
+    least = std::min(least, turn / fastest_turn_deg_s_ + distance_m * slowness);
+  }
+  return std::isfinite(least) ? least : 0.0;
 }
 
 bool PlanningProblem::isGoal(StateId id) {

@@ -22,8 +22,8 @@ struct PlanPoint {
 };
 
 enum class PlanHeuristic {
-  Time,    // remaining distance at the fastest walk + remaining turn at the fastest turn, in the
-           // cost's units: never overestimates, so A* plans are the cheapest
+  Time,    // a lower bound of the time still needed, walking and turning (where the agent
+           // must face to walk fast): never overestimates, so A* plans are the cheapest
   Thesis,  // eq. 4.5 + 4.6, the orientation weighing more near the goal: quicker, not optimal
 };
 
@@ -38,6 +38,9 @@ struct PlanningSpec {
   double ball_tolerance_m = 0.2;
   std::vector<PlanPoint> obstacles;
   double obstacle_radius_m = 1.0, obstacle_weight = 1.0;
+  // No state, and no straight segment between two states, comes nearer an obstacle than this
+  // (0: none). A start already nearer may only move away.
+  double obstacle_clearance_m = 0;
   // Seconds added to an action that differs from the one before it: a change of walk is where
   // walks fall (on the server's twin 2% of the changes fell, 0.5% of the repeats), so a plan
   // may pay a little time for fewer of them. Never lowers a cost, so A*'s plans stay the cheapest.
@@ -58,6 +61,12 @@ double obstaclesPenalty(const PlanPoint& at, const std::vector<PlanPoint>& obsta
 // The smallest difference between two headings, degrees in [0, 180].
 double headingDifference(double a_deg, double b_deg);
 
+// How near the straight segment from a to b comes to p.
+double segmentDistance(const PlanPoint& a, const PlanPoint& b, const PlanPoint& p);
+// The least distance of a path (poses joined by straight segments) to any obstacle; infinite
+// without obstacles.
+double pathClearance(const std::vector<PlanPose>& path, const std::vector<PlanPoint>& obstacles);
+
 class PlanningProblem final : public SearchProblem {
  public:
   struct State {
@@ -76,20 +85,30 @@ class PlanningProblem final : public SearchProblem {
 
   const State& state(StateId id) const { return states_[id]; }
   double positionTolerance_m() const { return position_tolerance_m_; }
+  double orientationTolerance_deg() const { return spec_.orientation_tolerance_deg; }
   // The normalizer of costs: eq. 4.3 from start to goal (distance and turn).
   double referenceTime_s() const { return reference_time_s_; }
   // Whether an action may follow in this state (previous actions and preconditions).
   bool allowed(const State& s, std::size_t action) const;
   // The distance still to cover: to the ball, the ball to its goal, then to the agent's goal.
   double stagedDistance(const State& s) const;
+  // Whether the move from `from` to `to` keeps obstacleClearance.
+  bool keepsClear(const PlanPoint& from, const PlanPoint& to) const;
 
  private:
+  // Seconds at least to walk `distance_m` towards the goal and end within the heading
+  // tolerance, when walking fast means facing a certain way (below).
+  double walkAndTurnTime_s(const State& s, double distance_m) const;
+
   const PlanningDomain& domain_;
   PlanningSpec spec_;
   std::vector<State> states_;
   double position_tolerance_m_ = 0;
   double reference_time_s_ = 1;
   double fastest_speed_m_s_ = 0, fastest_turn_deg_s_ = 0;
+  // Sector k of headings relative to the bearing to the goal, [k, k + 1) x 10 degrees from
+  // -180: walking with a heading in it nears the goal at most 1 / slowness_s_m_[k] m per s.
+  std::vector<double> slowness_s_m_;
   bool combined_moves_ = false;  // some action both walks and turns
   // By last action (+1; 0 = none): which actions may follow it, as a class. Two states that
   // differ only in a last action of the same class have the same future: one key.
