@@ -16,7 +16,7 @@ skillforge_add_benchmark(simulator simulator_bench.cpp PLUGINS skillforge_simula
 if(TARGET skillforge_simulator_ode)
   add_dependencies(skillforge_bench_simulator skillforge_simulator_ode)
 endif()
-skillforge_add_benchmark(planner planner_bench.cpp PLUGINS skillforge_search_astar skillforge_search_greedy)
+skillforge_add_benchmark(planner planner_bench.cpp PLUGINS skillforge_search_astar skillforge_search_greedy skillforge_search_arastar)
 
 # bench/optimizers: a plain program (not Google Benchmark): it measures quality, not speed.
 # pagmo2 and NLopt are its optional peers.
@@ -64,3 +64,14 @@ target_compile_definitions(skillforge_bench_simspark PRIVATE
   SKILLFORGE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTALL_DIR}")
 target_compile_options(skillforge_bench_simspark PRIVATE ${SKILLFORGE_WARNINGS})
 add_dependencies(skillforge_bench_simspark skillforge_simulator_simspark skillforge_skill_slot)
+
+# The planner on many generated problems (a plain program: a table, and A* checked against
+# uniform-cost search).
+add_executable(skillforge_bench_planner_problems planner_problems.cpp)
+target_include_directories(skillforge_bench_planner_problems PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(skillforge_bench_planner_problems PRIVATE skillforge_kernel CLI11::CLI11)
+target_compile_definitions(skillforge_bench_planner_problems PRIVATE
+  SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKILLFORGE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTALL_DIR}")
+target_compile_options(skillforge_bench_planner_problems PRIVATE ${SKILLFORGE_WARNINGS})
+add_dependencies(skillforge_bench_planner_problems skillforge_search_astar skillforge_search_greedy skillforge_search_arastar)

@@ -54,6 +54,7 @@ void plan(benchmark::State& state, const std::string& search) {
 
 BENCHMARK_CAPTURE(plan, astar, std::string("astar"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan, astar_weight3, std::string("astar_w3"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(plan, arastar, std::string("arastar"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan, greedy, std::string("greedy"))->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

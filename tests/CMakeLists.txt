@@ -56,6 +56,7 @@ add_executable(skillforge_tests
   behaviours/shipped_behaviours_test.cpp
   optimizers/optimizer_test.cpp
   planning/planning_test.cpp
+  planning/planning_clearance_test.cpp
   simulation/nao_model_test.cpp
   simulation/simbody_bad_input_test.cpp
   simulation/simbody_determinism_test.cpp
@@ -76,7 +77,7 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_skill_gait skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads skillforge_executor_processes
-                 skillforge_search_astar skillforge_search_greedy skillforge_objective_kick_to_point skillforge_objective_walk
+                 skillforge_search_astar skillforge_search_greedy skillforge_search_arastar skillforge_objective_kick_to_point skillforge_objective_walk
                  skillforge_simulator_simspark fake_simspark_server
                  ${fixture_targets})
 if(TARGET skillforge_simulator_ode)

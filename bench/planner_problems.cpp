@@ -1,0 +1,126 @@
+// Planner on many problems: a seeded generator (tests/support/planning_problems.hpp) makes
+// random starts, goals and obstacle sets on the field in domains I and II; each search plugin
+// solves each at its defaults (limits.maxExpansions = 100000, no wall-clock limit), and A*'s
+// cost is checked against a uniform-cost search on the problems with near goals.
+//   ./build/bin/skillforge_bench_planner_problems [--problems 40] [--seed 1] [--clearance 0.3]
+//       [--max-distance 6] [--check-below 0.5]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "planning_problems.hpp"
+#include "plugin_objects.hpp"
+#include "plugin_selection.hpp"
+
+namespace {
+
+using namespace skillforge;
+using namespace skillforge::kernel;
+
+struct Row {
+  double ms;
+  std::size_t expansions;
+  bool reached;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("SkillForge planner on generated problems");
+  unsigned problems = 40, seed = 1;
+  double clearance = 0.3, max_distance = 6, check_below = 0.5;
+  app.add_option("--problems", problems);
+  app.add_option("--seed", seed);
+  app.add_option("--clearance", clearance);
+  app.add_option("--max-distance", max_distance);
+  app.add_option("--check-below", check_below, "check A* against uniform-cost search when the goal is nearer than this (m)");
+  CLI11_PARSE(app, argc, argv);
+
+  PluginRegistry registry({std::filesystem::path(SKILLFORGE_PLUGIN_DIR)});
+  const std::vector<std::string> searches = {"astar", "arastar", "greedy"};
+  std::vector<SelectedPlugin> selected;
+  std::vector<std::unique_ptr<SearchMethod>> methods;
+  selected.reserve(searches.size());
+  for (const std::string& name : searches) {
+    Value group = Value::group();
+    group.set("name", Value(name));
+    selected.push_back(selectPlugin(registry, PluginKind::SearchMethod, group));
+    methods.push_back(makeSearchMethod(*selected.back().plugin, SearchMethodContext{selected.back().settings}));
+  }
+  std::map<std::string, PlanningDomain> domains;
+  for (const char* d : {"domain_I.cfg", "domain_II.cfg"})
+    domains.emplace(d, PlanningDomain::read(std::string(SKILLFORGE_SOURCE_DIR) + "/domains/" + d));
+
+  const SearchLimits limits;  // the plan configs' defaults: 100000 expansions, no time limit
+  std::map<std::string, std::vector<Row>> rows;
+  int checked = 0, equal = 0;
+  double worst_ratio = 1;  // greedy's cost / A*'s
+  std::vector<double> greedy_ratios;
+  std::printf("| # | domain | distance m | obstacles | A* ms | A* expansions | reached | ARA* ms | greedy ms | greedy/A* cost | UCS check |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (unsigned i = 0; i < problems; ++i) {
+    const planning_problems::Generated g = planning_problems::generate(seed, i, clearance, max_distance);
+    const PlanningDomain& domain = domains.at(g.domain);
+    std::map<std::string, SearchResult> results;
+    for (std::size_t k = 0; k < searches.size(); ++k) {
+      PlanningProblem problem(domain, g.spec);
+      const auto t0 = std::chrono::steady_clock::now();
+      results[searches[k]] = methods[k]->solve(problem, limits);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      rows[searches[k]].push_back({ms, results[searches[k]].expansions, results[searches[k]].reached_goal});
+    }
+    const SearchResult& a = results["astar"];
+    std::string check = "-";
+    if (g.distance_m < check_below) {
+      // As the tests do: exact state identity and the clearance alone, so that the search
+      // without a heuristic is exhaustive and affordable.
+      kernel::PlanningSpec exact = g.spec;
+      exact.key_position_m = 1e-4;
+      exact.key_orientation_deg = 1e-3;
+      exact.obstacle_weight = 0;
+      PlanningProblem for_astar(domain, exact), for_ucs(domain, exact);
+      SearchLimits generous;
+      generous.max_expansions = 300000;
+      const SearchResult best = methods[0]->solve(for_astar, generous);
+      if (best.reached_goal && best.cost <= 1.0) {
+        const double ucs = planning_problems::uniformCostSearch(for_ucs, 2000000);
+        ++checked;
+        const bool same = std::abs(ucs - best.cost) <= 1e-9 * std::max(1.0, ucs);
+        equal += same;
+        char text[64];
+        std::snprintf(text, sizeof text, same ? "equal" : "UCS %.6f vs %.6f", ucs, best.cost);
+        check = text;
+      }
+    }
+    const double ratio = a.reached_goal && results["greedy"].reached_goal ? results["greedy"].cost / a.cost : 0;
+    if (ratio > 0) greedy_ratios.push_back(ratio), worst_ratio = std::max(worst_ratio, ratio);
+    std::printf("| %u | %s | %.2f | %zu | %.3f | %zu | %s | %.3f | %.3f | %.2f | %s |\n", i, g.domain.c_str(), g.distance_m,
+                g.spec.obstacles.size(), rows["astar"].back().ms, a.expansions, a.reached_goal ? "yes" : "no",
+                rows["arastar"].back().ms, rows["greedy"].back().ms, ratio, check.c_str());
+  }
+  std::printf("\n| search | reached | median ms | worst ms | median expansions | worst expansions |\n|---|---|---|---|---|---|\n");
+  for (const std::string& name : searches) {
+    std::vector<double> ms, expansions;
+    int reached = 0;
+    for (const Row& r : rows[name]) ms.push_back(r.ms), expansions.push_back(double(r.expansions)), reached += r.reached;
+    std::printf("| %s | %d of %zu | %.3f | %.3f | %.0f | %.0f |\n", name.c_str(), reached, rows[name].size(), median(ms),
+                *std::max_element(ms.begin(), ms.end()), median(expansions),
+                *std::max_element(expansions.begin(), expansions.end()));
+  }
+  std::printf("\nA* = uniform-cost search on %d of %d problems with goals nearer than %.1f m; greedy's cost / A*'s: median %.2f, worst %.2f\n",
+              equal, checked, check_below, median(greedy_ratios), worst_ratio);
+  return equal == checked ? 0 : 1;
+}

@@ -1,0 +1,189 @@
+// Planning on the generator's problems (tests/support/planning_problems.hpp): A* as cheap as a
+// uniform-cost search, no plan nearer an obstacle than its clearance along any segment, a
+// start inside the clearance only moving away, the anytime search's bound, and the plan
+// command's report and bad input.
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_expect.hpp"
+#include "plan_job.hpp"
+#include "planning_problems.hpp"
+#include "plugin_objects.hpp"
+#include "plugin_selection.hpp"
+#include "run_command.hpp"
+
+namespace skillforge::test {
+namespace {
+
+using namespace skillforge::kernel;
+namespace fs = std::filesystem;
+
+std::string domainFile(const std::string& name) { return std::string(kSourceDir) + "/domains/" + name; }
+
+std::unique_ptr<SearchMethod> searchPlugin(PluginRegistry& registry, const std::string& name) {
+  Value group = Value::group();
+  group.set("name", Value(name));
+  static std::vector<std::unique_ptr<SelectedPlugin>> kept;  // the settings outlive the method
+  kept.push_back(std::make_unique<SelectedPlugin>(selectPlugin(registry, PluginKind::SearchMethod, group)));
+  return makeSearchMethod(*kept.back()->plugin, SearchMethodContext{kept.back()->settings});
+}
+
+std::vector<PlanPose> posesOf(PlanningProblem& problem, const SearchResult& r) {
+  std::vector<PlanPose> poses;
+  for (const StateId s : r.states) poses.push_back(problem.state(s).agent);
+  return poses;
+}
+
+double distanceTo(const PlanPose& p, const PlanPoint& o) { return std::hypot(p.x_m - o.x_m, p.y_m - o.y_m); }
+
+TEST(GeneratedProblems, AStarIsAsCheapAsUniformCostSearch) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  int checked = 0;
+  for (unsigned i = 0; checked < 6 && i < 200; ++i) {
+    planning_problems::Generated g = planning_problems::generate(7, i, 0.3, 0.5);
+    g.spec.key_position_m = 1e-4;  // states are the same only when they are the same
+    g.spec.key_orientation_deg = 1e-3;
+    // The clearance alone: with the soft penalty (up to 1 per state, a plan's time is about
+    // 0.1) the search without a heuristic would try millions of states cheaper than it.
+    g.spec.obstacle_weight = 0;
+    const PlanningDomain domain = PlanningDomain::read(domainFile(g.domain));
+    PlanningProblem for_astar(domain, g.spec), for_ucs(domain, g.spec);
+    SearchLimits limits;
+    limits.max_expansions = 300000;
+    const SearchResult astar = searchPlugin(registry, "astar")->solve(for_astar, limits);
+    // Small ones only: a plan of about the reference time (a cost near 1), not a long detour
+    // out of a start boxed in by the clearance, which uniform-cost search cannot afford.
+    if (!astar.reached_goal || astar.cost > 1.0) continue;
+    EXPECT_NEAR(astar.cost, planning_problems::uniformCostSearch(for_ucs, 2000000), 1e-9) << "problem " << i;
+    EXPECT_EQ(astar.suboptimality_bound, 1.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+TEST(GeneratedProblems, NoPlanPassesNearerAnObstacleThanItsClearanceOnAnySegment) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  int segments = 0, near_misses = 0;
+  for (unsigned i = 0; i < 16; ++i) {
+    const planning_problems::Generated g = planning_problems::generate(3, i, 0.3, 2.5);
+    const PlanningDomain domain = PlanningDomain::read(domainFile(g.domain));
+    for (const char* search : {"astar", "greedy", "arastar"}) {
+      PlanningProblem problem(domain, g.spec);
+      SearchLimits limits;
+      limits.max_expansions = 20000;
+      const std::vector<PlanPose> path = posesOf(problem, searchPlugin(registry, search)->solve(problem, limits));
+      for (std::size_t k = 0; k + 1 < path.size(); ++k)
+        for (const PlanPoint& o : g.spec.obstacles) {
+          const double along = segmentDistance({path[k].x_m, path[k].y_m}, {path[k + 1].x_m, path[k + 1].y_m}, o);
+          // From a start already inside the clearance, never nearer than where it was.
+          EXPECT_GE(along, std::min(0.3, distanceTo(path[k], o)) - 1e-9)
+              << search << " on problem " << i << ", segment " << k;
+          ++segments;
+          near_misses += along < 0.5;
+        }
+    }
+  }
+  EXPECT_GT(segments, 200);
+  EXPECT_GT(near_misses, 0);  // the clearance was tested where it matters, near obstacles
+}
+
+TEST(PlanningClearance, AStartInsideTheClearanceOnlyMovesAway) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  const PlanningDomain domain = PlanningDomain::read(domainFile("domain_II.cfg"));
+  PlanningSpec spec;
+  spec.start = {0, 0, 0};
+  spec.goal = {1.5, 0, 0};
+  spec.ball = {2, 0};
+  spec.obstacles = {{0.15, 0.05}};  // just ahead, inside 0.3 m
+  spec.obstacle_clearance_m = 0.3;
+  spec.obstacle_weight = 0;
+  PlanningProblem problem(domain, spec);
+  const SearchResult r = searchPlugin(registry, "astar")->solve(problem, SearchLimits{});
+  ASSERT_TRUE(r.reached_goal);
+  const std::vector<PlanPose> path = posesOf(problem, r);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    EXPECT_GE(distanceTo(path[k + 1], spec.obstacles[0]), std::min(0.3, distanceTo(path[k], spec.obstacles[0])) - 1e-9);
+  EXPECT_GE(pathClearance(path, spec.obstacles), 0.15 - 1e-9);  // never nearer than it started
+  // Without the clearance the cheapest plan walks straight past it, nearer.
+  spec.obstacle_clearance_m = 0;
+  PlanningProblem free(domain, spec);
+  const SearchResult straight = searchPlugin(registry, "astar")->solve(free, SearchLimits{});
+  EXPECT_LT(pathClearance(posesOf(free, straight), spec.obstacles), 0.15);
+}
+
+TEST(AnytimeSearch, BoundsItsFirstPlanAndEndsAtTheCheapest) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  const PlanningDomain domain = PlanningDomain::read(domainFile("domain_II.cfg"));
+  PlanningSpec spec;
+  spec.start = {-3.8, 0, 0};
+  spec.goal = {-1.0, 1.0, 0};
+  spec.ball = {-0.5, 1.0};
+  PlanningProblem for_astar(domain, spec), for_anytime(domain, spec), for_short(domain, spec);
+  const SearchResult astar = searchPlugin(registry, "astar")->solve(for_astar, SearchLimits{});
+  const SearchResult anytime = searchPlugin(registry, "arastar")->solve(for_anytime, SearchLimits{});
+  ASSERT_TRUE(astar.reached_goal && anytime.reached_goal);
+  EXPECT_EQ(anytime.suboptimality_bound, 1.0);  // the budget sufficed to prove it the cheapest
+  EXPECT_NEAR(anytime.cost, astar.cost, 1e-9);
+  SearchLimits tight;
+  tight.max_expansions = astar.expansions / 4;  // too few for A*, enough for a weighted first plan
+  const SearchResult first = searchPlugin(registry, "arastar")->solve(for_short, tight);
+  ASSERT_TRUE(first.reached_goal);
+  EXPECT_GT(first.suboptimality_bound, 1.0);
+  EXPECT_LE(first.cost, first.suboptimality_bound * astar.cost + 1e-9);
+  EXPECT_LE(first.expansions, tight.max_expansions);
+}
+
+std::string planFile(const fs::path& dir, const std::string& extra) {
+  return writeConfig(dir, "plan.cfg",
+                     "domain = \"" + domainFile("domain_II.cfg") + "\";\nstart = { x = 0.0; y = 0.0; };\n"
+                     "goal = { x = 1.5; y = 0.0; };\n" + extra);
+}
+
+TEST(PlanCommand, ReportsCostClearanceAndTheToleranceUsed) {
+  const auto dir = testDir();
+  const auto r = runSkillforge("plan '" + planFile(dir, "obstacles = ( [0.7, 0.5] );\nobstacleClearance = 0.3;\n") +
+                               "' --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(plan["reached_goal"].get<bool>());
+  EXPECT_EQ(plan["stop_reason"], "");
+  EXPECT_GT(plan["cost"].get<double>(), 0);
+  EXPECT_EQ(plan["suboptimality_bound"].get<double>(), 1.0);
+  EXPECT_GE(plan["clearance_m"].get<double>(), 0.3 - 1e-9);
+  EXPECT_NEAR(plan["position_tolerance_m"].get<double>(), 0.2, 1e-12);  // 0.05 x 1.5 m is less
+  EXPECT_NEAR(plan["orientation_tolerance_deg"].get<double>(), 15.0, 1e-12);
+  EXPECT_GE(plan["setup_ms"].get<double>(), 0);
+  EXPECT_GE(plan["planning_time_ms"].get<double>(), 0);
+}
+
+TEST(PlanCommand, AnUnreachableGoalSaysWhy) {
+  const auto dir = testDir();
+  writeConfig(dir, "turns.cfg", "ActionsDescription = ( (\"Turn\", [], [], 0.3, 0.0, 0.0, 20.0) );\n");
+  const auto file = writeConfig(dir, "plan.cfg",
+      "domain = \"turns.cfg\";\nstart = { x = 0.0; y = 0.0; theta = 0.0; };\ngoal = { x = 2.0; y = 0.0; theta = 60.0; };\n");
+  const auto r = runSkillforge("plan '" + file + "' --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(plan["reached_goal"].get<bool>());
+  EXPECT_NE(plan["stop_reason"].get<std::string>().find("no sequence of the domain's actions reaches the goal"), std::string::npos);
+  const auto cut = runSkillforge("plan '" + planFile(dir, "limits = { maxExpansions = 3; };\n") + "' --json --out '" + dir.string() + "'");
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  EXPECT_NE(nlohmann::json::parse(cut.out)["stop_reason"].get<std::string>().find("limits.maxExpansions = 3 ran out"),
+            std::string::npos);
+}
+
+TEST(PlanCommand, ANegativeClearanceIsRefused) {
+  const auto dir = testDir();
+  expectOneLineError(runSkillforge("plan '" + planFile(dir, "obstacleClearance = -0.1;\n") + "'"), 2,
+                     {"plan.cfg:4", "obstacleClearance"});
+}
+
+TEST(PlanCommand, AGoalInsideTheClearanceIsRefused) {
+  const auto dir = testDir();
+  expectOneLineError(runSkillforge("plan '" + planFile(dir, "obstacles = ( [1.5, 0.4] );\nobstacleClearance = 0.5;\n") + "'"), 2,
+                     {"plan.cfg:3: the goal is 0.4 m from the obstacle at", "inside obstacleClearance = 0.5 m"});
+}
+
+}  // namespace
+}  // namespace skillforge::test

@@ -1,0 +1,85 @@
+// Seeded random planning problems (issue #21's generator): random starts and goals on the
+// field, 0-4 obstacles, domains I and II, tolerance 0.1 m / 10 deg, adaptive tolerance off,
+// a hard obstacle clearance. bench/planner_problems and the planning tests share it, so what
+// the benchmark times is what the tests check.
+#pragma once
+
+#include <cmath>
+#include <queue>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "planning_problem.hpp"
+
+namespace skillforge::planning_problems {
+
+struct Generated {
+  std::string domain;  // "domain_I.cfg" or "domain_II.cfg"
+  kernel::PlanningSpec spec;
+  double distance_m = 0;  // start to goal
+};
+
+// Problem `index` of the set made from `seed`; goals at most `max_distance_m` from the start.
+inline Generated generate(unsigned seed, unsigned index, double clearance_m, double max_distance_m) {
+  std::mt19937_64 rng(seed * 1000003ULL + index);
+  std::uniform_real_distribution<double> x(-7, 7), y(-4.5, 4.5), heading(-180, 180), unit(0, 1);
+  Generated g;
+  g.domain = index % 2 ? "domain_II.cfg" : "domain_I.cfg";
+  kernel::PlanningSpec& s = g.spec;
+  s.start = {x(rng), y(rng), heading(rng)};
+  do {
+    const double d = 0.3 + unit(rng) * (max_distance_m - 0.3), bearing = heading(rng) * M_PI / 180;
+    s.goal = {s.start.x_m + d * std::cos(bearing), s.start.y_m + d * std::sin(bearing), heading(rng)};
+  } while (std::abs(s.goal.x_m) > 7 || std::abs(s.goal.y_m) > 4.5);
+  const double t = s.goal.theta_deg * M_PI / 180;
+  s.ball = {s.goal.x_m + 0.5 * std::cos(t), s.goal.y_m + 0.5 * std::sin(t)};  // as a plan config's default
+  s.position_tolerance_m = 0.1;
+  s.orientation_tolerance_deg = 10;
+  s.adaptive_fraction = 0;
+  s.obstacle_clearance_m = clearance_m;
+  const int obstacles = static_cast<int>(unit(rng) * 5);
+  while (static_cast<int>(s.obstacles.size()) < obstacles) {
+    // Anywhere between start and goal, give or take a metre, where it does not cover the goal.
+    const double f = unit(rng);
+    const kernel::PlanPoint o{s.start.x_m + f * (s.goal.x_m - s.start.x_m) + (unit(rng) * 2 - 1),
+                              s.start.y_m + f * (s.goal.y_m - s.start.y_m) + (unit(rng) * 2 - 1)};
+    if (std::hypot(o.x_m - s.goal.x_m, o.y_m - s.goal.y_m) >= std::max(0.3, clearance_m) + s.position_tolerance_m)
+      s.obstacles.push_back(o);
+  }
+  g.distance_m = std::hypot(s.goal.x_m - s.start.x_m, s.goal.y_m - s.start.y_m);
+  return g;
+}
+
+// Dijkstra over the same problem and keys, without a heuristic: the cheapest cost by brute
+// force (infinite if it finds none within max_expansions).
+inline double uniformCostSearch(SearchProblem& problem, std::size_t max_expansions = 5000000) {
+  using Entry = std::pair<double, StateId>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::unordered_map<std::uint64_t, double> best;
+  const StateId start = problem.initial();
+  open.push({0.0, start});
+  best[problem.key(start)] = 0.0;
+  std::vector<Successor> next;
+  std::size_t expanded = 0;
+  while (!open.empty() && expanded < max_expansions) {
+    const auto [g, s] = open.top();
+    open.pop();
+    if (g > best[problem.key(s)]) continue;
+    if (problem.isGoal(s)) return g;
+    ++expanded;
+    next.clear();
+    problem.successors(s, next);
+    for (const Successor& n : next) {
+      const std::uint64_t k = problem.key(n.state);
+      const auto it = best.find(k);
+      if (it != best.end() && it->second <= g + n.cost) continue;
+      best[k] = g + n.cost;
+      open.push({g + n.cost, n.state});
+    }
+  }
+  return INFINITY;
+}
+
+}  // namespace skillforge::planning_problems
