@@ -52,6 +52,12 @@ double obstaclesPenalty(const PlanPoint& at, const std::vector<PlanPoint>& obsta
 
 double headingDifference(double a_deg, double b_deg) { return std::abs(normalizeHeading(a_deg - b_deg)); }
 
+namespace {
+// The states' memory of the last problem this thread solved, kept for the next: replanning
+// every cycle then costs no fresh pages.
+thread_local std::vector<PlanningProblem::State, LargePageAllocator<PlanningProblem::State>> spare_states;
+}  // namespace
+
 double segmentDistance(const PlanPoint& a, const PlanPoint& b, const PlanPoint& p) {
   const double vx = b.x_m - a.x_m, vy = b.y_m - a.y_m, length2 = vx * vx + vy * vy;
   const double t = length2 > 0 ? std::clamp(((p.x_m - a.x_m) * vx + (p.y_m - a.y_m) * vy) / length2, 0.0, 1.0) : 0.0;
@@ -116,7 +122,9 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
   position_tolerance_m_ = std::max(spec.position_tolerance_m, spec.adaptive_fraction * start_distance_m_);
   if (spec_.key_position_m <= 0) spec_.key_position_m = position_tolerance_m_ / 2;
   if (spec_.key_orientation_deg <= 0) spec_.key_orientation_deg = spec.orientation_tolerance_deg / 2;
-  states_.reserve(1 << 16);
+  states_.swap(spare_states);
+  states_.clear();
+  states_.reserve(1 << 12);
   std::vector<std::vector<bool>> classes;
   for (int last = -1; last < static_cast<int>(domain.actions.size()); ++last) {
     std::vector<bool> follows;
@@ -128,6 +136,11 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
     // With a switch cost the cost of what follows depends on the last action itself.
     follow_class_.push_back(spec.switch_cost_s > 0 ? last + 1 : it - classes.begin());
   }
+}
+
+PlanningProblem::~PlanningProblem() {
+  states_.clear();
+  if (states_.capacity() > spare_states.capacity()) spare_states.swap(states_);
 }
 
 StateId PlanningProblem::initial() {

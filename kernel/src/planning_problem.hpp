@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planning_domain.hpp"
+#include "skillforge/large_pages.hpp"
 #include "skillforge/search.hpp"
 
 namespace skillforge::kernel {
@@ -76,6 +77,9 @@ class PlanningProblem final : public SearchProblem {
   };
 
   PlanningProblem(const PlanningDomain& domain, const PlanningSpec& spec);
+  ~PlanningProblem() override;
+  PlanningProblem(const PlanningProblem&) = delete;
+  PlanningProblem& operator=(const PlanningProblem&) = delete;
 
   StateId initial() override;
   void successors(StateId state, std::vector<Successor>& out) override;
@@ -102,7 +106,7 @@ class PlanningProblem final : public SearchProblem {
 
   const PlanningDomain& domain_;
   PlanningSpec spec_;
-  std::vector<State> states_;
+  std::vector<State, LargePageAllocator<State>> states_;
   double position_tolerance_m_ = 0;
   double reference_time_s_ = 1;
   double fastest_speed_m_s_ = 0, fastest_turn_deg_s_ = 0;

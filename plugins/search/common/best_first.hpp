@@ -12,45 +12,57 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
-#include <queue>
+#include <algorithm>
 #include <vector>
 
 #include <skillforge/skillforge.hpp>
 
 namespace skillforge::search {
 
-// Per key: the cheapest g seen and whether that state was expanded.
+// Per key: the cheapest g seen and whether that state was expanded. A search starts with
+// reset(), which empties the table in O(1) by a new generation, so that a planner replanning
+// every cycle reuses its memory instead of mapping and faulting in new pages each time.
 class KeyTable {
  public:
   struct Slot {
     std::uint64_t key;
     double g;
-    bool used, closed;
+    std::uint32_t generation;  // the slot is used when it is the table's
+    bool closed;
   };
-  KeyTable() : slots_(1 << 12) {}
+  KeyTable() : slots_(1 << 12, Slot{0, 0, 0, false}) {}
+  void reset() {
+    size_ = 0;
+    if (++generation_ == 0) {  // wrapped: forget every slot once
+      for (Slot& s : slots_) s.generation = 0;
+      generation_ = 1;
+    }
+  }
   // The slot of `key`, made (unused g = infinity) if new.
   Slot& at(std::uint64_t key) {
     if (2 * (size_ + 1) > slots_.size()) grow();
-    Slot& s = find(slots_, key);
-    if (!s.used) s = {key, std::numeric_limits<double>::infinity(), true, false}, ++size_;
+    Slot& s = find(slots_, key, generation_);
+    if (s.generation != generation_) s = {key, std::numeric_limits<double>::infinity(), generation_, false}, ++size_;
     return s;
   }
 
  private:
-  static Slot& find(std::vector<Slot>& slots, std::uint64_t key) {
+  using Slots = std::vector<Slot, LargePageAllocator<Slot>>;
+  static Slot& find(Slots& slots, std::uint64_t key, std::uint32_t generation) {
     const std::size_t mask = slots.size() - 1;
     std::size_t i = (key * 0x9E3779B97F4A7C15ULL) >> 20 & mask;
-    while (slots[i].used && slots[i].key != key) i = (i + 1) & mask;
+    while (slots[i].generation == generation && slots[i].key != key) i = (i + 1) & mask;
     return slots[i];
   }
   void grow() {
-    std::vector<Slot> bigger(slots_.size() * 2);
+    Slots bigger(slots_.size() * 2, Slot{0, 0, 0, false});
     for (const Slot& s : slots_)
-      if (s.used) find(bigger, s.key) = s;
+      if (s.generation == generation_) find(bigger, s.key, generation_) = s;
     slots_.swap(bigger);
   }
-  std::vector<Slot> slots_;
+  Slots slots_;
   std::size_t size_ = 0;
+  std::uint32_t generation_ = 1;
 };
 
 struct BestFirstOptions {
@@ -75,15 +87,27 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
   const auto started = std::chrono::steady_clock::now();
   const bool timed = limits.max_time_s < std::numeric_limits<double>::infinity();
   const auto priority = [&](double g, double h) { return options.use_cost ? g + options.weight * h : h; };
-  std::vector<Node> nodes;
-  std::vector<Entry> heap_storage;
-  heap_storage.reserve(1 << 12);
-  std::priority_queue<Entry> open(std::less<Entry>(), std::move(heap_storage));
-  KeyTable table;
+  // One set of buffers per thread, kept from search to search (see KeyTable).
+  struct Buffers {
+    std::vector<Node, LargePageAllocator<Node>> nodes;
+    std::vector<Entry, LargePageAllocator<Entry>> open;  // a binary heap (std::push_heap)
+    KeyTable table;
+  };
+  static thread_local Buffers buffers;
+  auto& nodes = buffers.nodes;
+  auto& open = buffers.open;
+  KeyTable& table = buffers.table;
+  nodes.clear();
+  open.clear();
+  table.reset();
+  const auto push = [&](const Entry& e) {
+    open.push_back(e);
+    std::push_heap(open.begin(), open.end());
+  };
 
   const StateId start = problem.initial();
   nodes.push_back({start, -1, 0, 0.0, problem.heuristic(start)});
-  open.push({priority(0.0, nodes[0].h), nodes[0].h, 0});
+  push({priority(0.0, nodes[0].h), nodes[0].h, 0});
   table.at(problem.key(start)).g = 0.0;
 
   SearchResult result;
@@ -91,8 +115,9 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
   std::size_t nearest = 0, goal = SIZE_MAX;
   std::vector<Successor> successors;
   while (!open.empty()) {
-    const Entry top = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end());
+    const Entry top = open.back();
+    open.pop_back();
     const Node node = nodes[top.node];
     KeyTable::Slot& slot = table.at(problem.key(node.state));
     if (slot.closed || node.g > slot.g) continue;  // a stale entry: reached more cheaply since
@@ -124,7 +149,7 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
       seen.g = g;
       seen.closed = false;  // reached more cheaply than when it was expanded: expand it again
       nodes.push_back({s.state, static_cast<std::int64_t>(top.node), s.action, g, h});
-      open.push({priority(g, h), h, nodes.size() - 1});
+      push({priority(g, h), h, nodes.size() - 1});
     }
   }
   result.reached_goal = goal != SIZE_MAX;
