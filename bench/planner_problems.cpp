@@ -1,9 +1,9 @@
 // Planner on many problems: a seeded generator (tests/support/planning_problems.hpp) makes
 // random starts, goals and obstacle sets on the field in domains I and II; each search plugin
 // solves each at its defaults (limits.maxExpansions = 100000, no wall-clock limit), and A*'s
-// cost is checked against a uniform-cost search on the problems with near goals.
+// cost is checked against a uniform-cost search on small problems of the same generator.
 //   ./build/bin/skillforge_bench_planner_problems [--problems 40] [--seed 1] [--clearance 0.3]
-//       [--max-distance 6] [--check-below 0.5]
+//       [--max-distance 0 (anywhere on the field)] [--checks 6]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +28,7 @@ struct Row {
   double ms;
   std::size_t expansions;
   bool reached;
+  SearchStop stop;
 };
 
 double median(std::vector<double> v) {
@@ -41,12 +42,13 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   CLI::App app("SkillForge planner on generated problems");
   unsigned problems = 40, seed = 1;
-  double clearance = 0.3, max_distance = 6, check_below = 0.5;
+  unsigned checks = 6;
+  double clearance = 0.3, max_distance = 0;
   app.add_option("--problems", problems);
   app.add_option("--seed", seed);
   app.add_option("--clearance", clearance);
-  app.add_option("--max-distance", max_distance);
-  app.add_option("--check-below", check_below, "check A* against uniform-cost search when the goal is nearer than this (m)");
+  app.add_option("--max-distance", max_distance, "goals at most this far from the start, m (0: anywhere on the field)");
+  app.add_option("--checks", checks, "small problems on which A* is checked against uniform-cost search");
   CLI11_PARSE(app, argc, argv);
 
   PluginRegistry registry({std::filesystem::path(SKILLFORGE_PLUGIN_DIR)});
@@ -69,8 +71,8 @@ int main(int argc, char** argv) {
   int checked = 0, equal = 0;
   double worst_ratio = 1;  // greedy's cost / A*'s
   std::vector<double> greedy_ratios;
-  std::printf("| # | domain | distance m | obstacles | A* ms | A* expansions | reached | ARA* ms | greedy ms | greedy/A* cost | UCS check |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| # | domain | distance m | obstacles | A* ms | A* expansions | reached | ARA* ms | greedy ms | greedy/A* cost |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (unsigned i = 0; i < problems; ++i) {
     const planning_problems::Generated g = planning_problems::generate(seed, i, clearance, max_distance);
     const PlanningDomain& domain = domains.at(g.domain);
@@ -80,47 +82,49 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       results[searches[k]] = methods[k]->solve(problem, limits);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      rows[searches[k]].push_back({ms, results[searches[k]].expansions, results[searches[k]].reached_goal});
+      rows[searches[k]].push_back({ms, results[searches[k]].expansions, results[searches[k]].reached_goal, results[searches[k]].stop});
     }
     const SearchResult& a = results["astar"];
-    std::string check = "-";
-    if (g.distance_m < check_below) {
-      // As the tests do: exact state identity and the clearance alone, so that the search
-      // without a heuristic is exhaustive and affordable.
-      kernel::PlanningSpec exact = g.spec;
-      exact.key_position_m = 1e-4;
-      exact.key_orientation_deg = 1e-3;
-      exact.obstacle_weight = 0;
-      PlanningProblem for_astar(domain, exact), for_ucs(domain, exact);
-      SearchLimits generous;
-      generous.max_expansions = 300000;
-      const SearchResult best = methods[0]->solve(for_astar, generous);
-      if (best.reached_goal && best.cost <= 1.0) {
-        const double ucs = planning_problems::uniformCostSearch(for_ucs, 2000000);
-        ++checked;
-        const bool same = std::abs(ucs - best.cost) <= 1e-9 * std::max(1.0, ucs);
-        equal += same;
-        char text[64];
-        std::snprintf(text, sizeof text, same ? "equal" : "UCS %.6f vs %.6f", ucs, best.cost);
-        check = text;
-      }
-    }
     const double ratio = a.reached_goal && results["greedy"].reached_goal ? results["greedy"].cost / a.cost : 0;
     if (ratio > 0) greedy_ratios.push_back(ratio), worst_ratio = std::max(worst_ratio, ratio);
-    std::printf("| %u | %s | %.2f | %zu | %.3f | %zu | %s | %.3f | %.3f | %.2f | %s |\n", i, g.domain.c_str(), g.distance_m,
+    std::printf("| %u | %s | %.2f | %zu | %.3f | %zu | %s | %.3f | %.3f | %.2f |\n", i, g.domain.c_str(), g.distance_m,
                 g.spec.obstacles.size(), rows["astar"].back().ms, a.expansions, a.reached_goal ? "yes" : "no",
-                rows["arastar"].back().ms, rows["greedy"].back().ms, ratio, check.c_str());
+                rows["arastar"].back().ms, rows["greedy"].back().ms, ratio);
   }
-  std::printf("\n| search | reached | median ms | worst ms | median expansions | worst expansions |\n|---|---|---|---|---|---|\n");
+  std::printf("\n| search | reached | cut off by the limit | unreachable | median ms | worst ms | median expansions | worst expansions |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : searches) {
     std::vector<double> ms, expansions;
-    int reached = 0;
-    for (const Row& r : rows[name]) ms.push_back(r.ms), expansions.push_back(double(r.expansions)), reached += r.reached;
-    std::printf("| %s | %d of %zu | %.3f | %.3f | %.0f | %.0f |\n", name.c_str(), reached, rows[name].size(), median(ms),
+    int reached = 0, cut = 0, unreachable = 0;
+    for (const Row& r : rows[name]) {
+      ms.push_back(r.ms), expansions.push_back(double(r.expansions)), reached += r.reached;
+      cut += r.stop == SearchStop::Expansions;
+      unreachable += r.stop == SearchStop::Exhausted;
+    }
+    std::printf("| %s | %d of %zu | %d | %d | %.3f | %.3f | %.0f | %.0f |\n", name.c_str(), reached, rows[name].size(), cut,
+                unreachable, median(ms),
                 *std::max_element(ms.begin(), ms.end()), median(expansions),
                 *std::max_element(expansions.begin(), expansions.end()));
   }
-  std::printf("\nA* = uniform-cost search on %d of %d problems with goals nearer than %.1f m; greedy's cost / A*'s: median %.2f, worst %.2f\n",
-              equal, checked, check_below, median(greedy_ratios), worst_ratio);
+  // Exactness, on problems small enough for a search without a heuristic: goals within 0.5 m,
+  // exact state identity, the clearance alone (as the tests do).
+  for (unsigned i = 0; checked < static_cast<int>(checks) && i < 50 * checks; ++i) {
+    planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);
+    g.spec.key_position_m = 1e-4;
+    g.spec.key_orientation_deg = 1e-3;
+    g.spec.obstacle_weight = 0;
+    const PlanningDomain& domain = domains.at(g.domain);
+    PlanningProblem for_astar(domain, g.spec), for_ucs(domain, g.spec);
+    SearchLimits generous;
+    generous.max_expansions = 300000;
+    const SearchResult best = methods[0]->solve(for_astar, generous);
+    if (!best.reached_goal || best.cost > 1.0) continue;
+    const double ucs = planning_problems::uniformCostSearch(for_ucs, 2000000);
+    ++checked;
+    if (std::abs(ucs - best.cost) <= 1e-9 * std::max(1.0, ucs)) ++equal;
+    else std::printf("small problem %u: uniform-cost search %.9f, A* %.9f\n", i, ucs, best.cost);
+  }
+  std::printf("\nA* = uniform-cost search on %d of %d small problems; greedy's cost / A*'s: median %.2f, worst %.2f\n",
+              equal, checked, median(greedy_ratios), worst_ratio);
   return equal == checked ? 0 : 1;
 }

@@ -65,8 +65,12 @@ TEST(GeneratedProblems, AStarIsAsCheapAsUniformCostSearch) {
 TEST(GeneratedProblems, NoPlanPassesNearerAnObstacleThanItsClearanceOnAnySegment) {
   PluginRegistry registry({fs::path(kPluginDir)});
   int segments = 0, near_misses = 0;
-  for (unsigned i = 0; i < 16; ++i) {
-    const planning_problems::Generated g = planning_problems::generate(3, i, 0.3, 2.5);
+  for (unsigned i = 0; i < 20; ++i) {
+    planning_problems::Generated g = planning_problems::generate(3, i, 0.3, 2.5);
+    g.spec.obstacle_weight = 0;  // without the penalty's wide berth, the clearance is what binds
+    // And one in the way, a little off the straight line, unless it would cover start or goal.
+    const PlanPoint mid{(g.spec.start.x_m + g.spec.goal.x_m) / 2 + 0.05, (g.spec.start.y_m + g.spec.goal.y_m) / 2 - 0.05};
+    if (g.distance_m > 1.0) g.spec.obstacles.push_back(mid);
     const PlanningDomain domain = PlanningDomain::read(domainFile(g.domain));
     for (const char* search : {"astar", "greedy", "arastar"}) {
       PlanningProblem problem(domain, g.spec);

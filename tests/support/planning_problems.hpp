@@ -1,5 +1,5 @@
 // Seeded random planning problems (issue #21's generator): random starts and goals on the
-// field, 0-4 obstacles, domains I and II, tolerance 0.1 m / 10 deg, adaptive tolerance off,
+// field, 0-4 obstacles anywhere on it, domains I and II, tolerance 0.1 m / 10 deg, adaptive tolerance off,
 // a hard obstacle clearance. bench/planner_problems and the planning tests share it, so what
 // the benchmark times is what the tests check.
 #pragma once
@@ -21,7 +21,8 @@ struct Generated {
   double distance_m = 0;  // start to goal
 };
 
-// Problem `index` of the set made from `seed`; goals at most `max_distance_m` from the start.
+// Problem `index` of the set made from `seed`; goals at most `max_distance_m` from the start
+// (0: anywhere on the field).
 inline Generated generate(unsigned seed, unsigned index, double clearance_m, double max_distance_m) {
   std::mt19937_64 rng(seed * 1000003ULL + index);
   std::uniform_real_distribution<double> x(-7, 7), y(-4.5, 4.5), heading(-180, 180), unit(0, 1);
@@ -30,8 +31,12 @@ inline Generated generate(unsigned seed, unsigned index, double clearance_m, dou
   kernel::PlanningSpec& s = g.spec;
   s.start = {x(rng), y(rng), heading(rng)};
   do {
-    const double d = 0.3 + unit(rng) * (max_distance_m - 0.3), bearing = heading(rng) * M_PI / 180;
-    s.goal = {s.start.x_m + d * std::cos(bearing), s.start.y_m + d * std::sin(bearing), heading(rng)};
+    if (max_distance_m <= 0) {
+      s.goal = {x(rng), y(rng), heading(rng)};
+    } else {
+      const double d = 0.3 + unit(rng) * (max_distance_m - 0.3), bearing = heading(rng) * M_PI / 180;
+      s.goal = {s.start.x_m + d * std::cos(bearing), s.start.y_m + d * std::sin(bearing), heading(rng)};
+    }
   } while (std::abs(s.goal.x_m) > 7 || std::abs(s.goal.y_m) > 4.5);
   const double t = s.goal.theta_deg * M_PI / 180;
   s.ball = {s.goal.x_m + 0.5 * std::cos(t), s.goal.y_m + 0.5 * std::sin(t)};  // as a plan config's default
@@ -41,10 +46,8 @@ inline Generated generate(unsigned seed, unsigned index, double clearance_m, dou
   s.obstacle_clearance_m = clearance_m;
   const int obstacles = static_cast<int>(unit(rng) * 5);
   while (static_cast<int>(s.obstacles.size()) < obstacles) {
-    // Anywhere between start and goal, give or take a metre, where it does not cover the goal.
-    const double f = unit(rng);
-    const kernel::PlanPoint o{s.start.x_m + f * (s.goal.x_m - s.start.x_m) + (unit(rng) * 2 - 1),
-                              s.start.y_m + f * (s.goal.y_m - s.start.y_m) + (unit(rng) * 2 - 1)};
+    // Anywhere on the field where it does not cover the goal (a start may be inside one).
+    const kernel::PlanPoint o{x(rng), y(rng)};
     if (std::hypot(o.x_m - s.goal.x_m, o.y_m - s.goal.y_m) >= std::max(0.3, clearance_m) + s.position_tolerance_m)
       s.obstacles.push_back(o);
   }
