@@ -88,6 +88,7 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
     const PlanOutcome made = job_.plan(now);
     if (plans++ == 0) out.first_plan = made;
     out.planning_time_ms += made.planning_time_ms;
+    if (plans > 1) out.max_replanning_time_ms = std::max(out.max_replanning_time_ms, made.planning_time_ms);
     return made;
   };
   const auto atGoal = [&](const PlanPose& p) {
@@ -184,6 +185,7 @@ nlohmann::ordered_json toJson(const ExecutionOutcome& o) {
       {"min_obstacle_distance_m",
        std::isfinite(o.min_obstacle_distance_m) ? nlohmann::ordered_json(o.min_obstacle_distance_m) : nlohmann::ordered_json()},
       {"planning_time_ms", o.planning_time_ms},
+      {"max_replanning_time_ms", o.max_replanning_time_ms},
       {"executed", o.executed},
   };
   return j;

@@ -37,6 +37,9 @@ struct ExecutionOutcome {
   int replans = 0;
   double min_obstacle_distance_m = std::numeric_limits<double>::infinity();  // agent centre to obstacle centre
   double planning_time_ms = 0;        // all plans together
+  // The slowest plan after the first (whose time is in first_plan, with a fresh process's
+  // cold memory): replanning every cycle, each must fit in a cycle.
+  double max_replanning_time_ms = 0;
   std::string failure;                // why it stopped short of the goal (empty: it reached it)
 };
 

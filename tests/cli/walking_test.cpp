@@ -222,6 +222,31 @@ TEST(PlanExecution, ReplanningOnDeviationKeepsToThePlanWhileOnCourse) {
   EXPECT_LT(e["replans"].get<int>(), e["behaviours"].get<int>() / 2) << e.dump();
 }
 
+// replan = "cycle" with the anytime search and an expansion budget: the agent plans again every
+// 20 ms cycle, each plan bounded by the budget (so its time does not depend on the problem), and
+// still reaches the goal. The slowest replanning time is reported (docs/planning.md times it).
+TEST(PlanExecution, ReplanningEveryCycleWithABudgetReachesTheGoal) {
+  const auto dir = testDir();
+  std::string config = readFile(std::string(kSourceDir) + "/configs/plan_exp1_simbody.cfg");
+  for (std::size_t at; (at = config.find("\"../")) != std::string::npos;)
+    config.replace(at, 4, "\"" + std::string(kSourceDir) + "/");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"replan = \"behaviour\";", "replan = \"cycle\";"},
+                                 {"search = { name = \"astar\"; };", "search = { name = \"arastar\"; };"}}) {
+    ASSERT_NE(config.find(from), std::string::npos) << from;
+    config.replace(config.find(from), from.size(), to);
+  }
+  std::ofstream(dir / "plan.cfg") << config << "limits = { maxExpansions = 1000; };\n";
+  const auto r = runSkillforge("plan '" + (dir / "plan.cfg").string() + "' --execute --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto e = j.at("execution");
+  EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
+  EXPECT_FALSE(e["fell"].get<bool>());
+  EXPECT_GT(e["replans"].get<int>(), 200);  // about one a cycle over the ~12 s walk
+  EXPECT_LE(j.at("plan")["expanded"].get<int>(), 1000);
+  EXPECT_GE(e["max_replanning_time_ms"].get<double>(), 0.0);
+}
+
 // The issue's bar for the thesis's experiments (table 4.3), each executed on Simbody with the
 // calibrated domains: at the goal within 0.25 m and 15 degrees, no fall, the agent's centre at
 // least 0.3 m from every obstacle's, and faster than the thesis's executed durations. An
