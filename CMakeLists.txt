@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
-project(SkillForge VERSION 0.6.0 LANGUAGES CXX
+# The version is written once, in the SDK's header (the kernel checks plugins against it).
+file(STRINGS sdk/include/skillforge/version.hpp SKILLFORGE_VERSION_LINE REGEX "define SKILLFORGE_SDK_VERSION_STRING")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" SKILLFORGE_VERSION_FROM_HEADER "${SKILLFORGE_VERSION_LINE}")
+project(SkillForge VERSION ${SKILLFORGE_VERSION_FROM_HEADER} LANGUAGES CXX
         DESCRIPTION "Optimize and plan soccer skills for simulated NAO humanoids")
 
 # C++17: Simbody 3.7's headers do not compile as C++20 (docs/platform.md, item 2).
@@ -29,7 +32,14 @@ file(RELATIVE_PATH SKILLFORGE_VIEWER_RELDIR
 option(SKILLFORGE_BUILD_TESTS "Build the tests" ON)
 option(SKILLFORGE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+# The project's warnings, for the kernel and every plugin alike (skillforge_add_plugin applies
+# them too); the tree builds without one, so in-tree they are errors (a third party building
+# against the installed SDK gets them as warnings).
+option(SKILLFORGE_WARNINGS_AS_ERRORS "Treat the project's warnings as errors" ON)
 set(SKILLFORGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(SKILLFORGE_WARNINGS_AS_ERRORS)
+  list(APPEND SKILLFORGE_WARNINGS -Werror)
+endif()
 
 add_subdirectory(sdk)
 include(sdk/cmake/SkillForgePlugin.cmake)

@@ -1,9 +1,11 @@
 # skillforge_add_plugin(NAME KIND <kind> SOURCES <files...> [LIBRARIES <targets...>])
 #
 # Builds a plugin as a shared object named skillforge_<kind>_<NAME>.so, the name under which the
-# kernel looks for it. <kind> is one of: simulator skill optimizer search executor.
+# kernel looks for it. <kind> is one of: simulator skill optimizer search executor objective.
 # The plugin sees only the SDK (and what it links itself), exports only its entry points, and
-# fails to link if a symbol is unresolved, instead of failing when the kernel loads it.
+# fails to link if a symbol is unresolved, instead of failing when the kernel loads it. It is
+# compiled with the project's warnings (-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor),
+# as errors when SKILLFORGE_WARNINGS_AS_ERRORS is ON (CI sets it).
 # `cmake --install` puts it in SKILLFORGE_PLUGIN_DIR, the installed kernel's plugin folder.
 function(skillforge_add_plugin name)
   cmake_parse_arguments(PLUGIN "" "KIND;OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
@@ -18,6 +20,9 @@ function(skillforge_add_plugin name)
   add_library(${target} MODULE ${PLUGIN_SOURCES})
   target_link_libraries(${target} PRIVATE SkillForge::sdk ${PLUGIN_LIBRARIES})
   target_compile_features(${target} PRIVATE cxx_std_17)
+  target_compile_options(${target} PRIVATE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor>
+    $<$<AND:$<BOOL:${SKILLFORGE_WARNINGS_AS_ERRORS}>,$<CXX_COMPILER_ID:GNU,Clang>>:-Werror>)
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME ${target}
