@@ -3,16 +3,17 @@
 // deletion: a state reached again more cheaply is pushed again and its stale entry skipped
 // when popped; states are told apart by the problem's key, in one open-addressing table.
 // A key closed before is opened again when it is reached more cheaply, so an inconsistent
-// heuristic still gives the cheapest plan, and A* finds the same cost a uniform-cost search
-// over the same keys finds. When a limit cuts the search off, or the open list runs dry (the
-// goal is unreachable), the answer is the path to the expanded state nearest the goal (lowest
-// h), as the thesis's planner did (§4.3.4).
+// heuristic still gives the cheapest plan: with exact state identity A* finds the cost a
+// uniform-cost search finds (tested); where a key merges nearby states, which of them stands
+// for it depends on the order they come, for both searches. When a limit cuts the search off,
+// or the open list runs dry (the goal is unreachable), the answer is the path to the expanded
+// state nearest the goal (lowest h), as the thesis's planner did (§4.3.4).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <limits>
-#include <algorithm>
 #include <vector>
 
 #include <skillforge/skillforge.hpp>
