@@ -9,9 +9,8 @@
 #include "cli_expect.hpp"
 #include "plan_job.hpp"
 #include "planning_problems.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
 #include "run_command.hpp"
+#include "search_plugin.hpp"
 
 namespace skillforge::test {
 namespace {
@@ -20,14 +19,6 @@ using namespace skillforge::kernel;
 namespace fs = std::filesystem;
 
 std::string domainFile(const std::string& name) { return std::string(kSourceDir) + "/domains/" + name; }
-
-std::unique_ptr<SearchMethod> searchPlugin(PluginRegistry& registry, const std::string& name) {
-  Value group = Value::group();
-  group.set("name", Value(name));
-  static std::vector<std::unique_ptr<SelectedPlugin>> kept;  // the settings outlive the method
-  kept.push_back(std::make_unique<SelectedPlugin>(selectPlugin(registry, PluginKind::SearchMethod, group)));
-  return makeSearchMethod(*kept.back()->plugin, SearchMethodContext{kept.back()->settings});
-}
 
 std::vector<PlanPose> posesOf(PlanningProblem& problem, const SearchResult& r) {
   std::vector<PlanPose> poses;

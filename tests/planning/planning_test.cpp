@@ -2,16 +2,14 @@
 // valid plans, the cut-off's nearest plan, obstacle detours, and bad input.
 #include <cmath>
 #include <map>
-#include <queue>
-#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
 #include "plan_job.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
+#include "planning_problems.hpp"
 #include "run_command.hpp"
+#include "search_plugin.hpp"
 
 namespace skillforge::test {
 namespace {
@@ -21,42 +19,6 @@ namespace fs = std::filesystem;
 
 std::string domainFile(const std::string& name) { return std::string(kSourceDir) + "/domains/" + name; }
 std::string planConfig(const std::string& name) { return std::string(kSourceDir) + "/configs/" + name; }
-
-// The plugin with its default settings, as a config naming it would get it.
-std::unique_ptr<SearchMethod> searchPlugin(PluginRegistry& registry, const std::string& name) {
-  Value group = Value::group();
-  group.set("name", Value(name));
-  static std::vector<std::unique_ptr<SelectedPlugin>> kept;  // the settings outlive the method
-  kept.push_back(std::make_unique<SelectedPlugin>(selectPlugin(registry, PluginKind::SearchMethod, group)));
-  return makeSearchMethod(*kept.back()->plugin, SearchMethodContext{kept.back()->settings});
-}
-
-// Dijkstra over the same problem and keys: the cheapest cost, found by brute force.
-double uniformCostSearch(SearchProblem& problem) {
-  using Entry = std::pair<double, StateId>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::unordered_map<std::uint64_t, double> best;
-  const StateId start = problem.initial();
-  open.push({0.0, start});
-  best[problem.key(start)] = 0.0;
-  std::vector<Successor> next;
-  while (!open.empty()) {
-    const auto [g, s] = open.top();
-    open.pop();
-    if (g > best[problem.key(s)]) continue;
-    if (problem.isGoal(s)) return g;
-    next.clear();
-    problem.successors(s, next);
-    for (const Successor& n : next) {
-      const std::uint64_t k = problem.key(n.state);
-      const auto it = best.find(k);
-      if (it != best.end() && it->second <= g + n.cost) continue;
-      best[k] = g + n.cost;
-      open.push({g + n.cost, n.state});
-    }
-  }
-  return INFINITY;
-}
 
 // Replays a plan's actions from the start: every one must be allowed where it is taken.
 void expectValidPlan(const PlanningDomain& domain, const PlanningSpec& spec, const PlanOutcome& plan) {
@@ -112,7 +74,7 @@ TEST_P(SmallProblems, AStarFindsTheCheapestPlan) {
   limits.max_time_s = 60;
   const SearchResult astar = searchPlugin(registry, "astar")->solve(for_astar, limits);
   ASSERT_TRUE(astar.reached_goal);
-  EXPECT_NEAR(astar.cost, uniformCostSearch(for_ucs), 1e-9);
+  EXPECT_NEAR(astar.cost, planning_problems::uniformCostSearch(for_ucs), 1e-9);
   const SearchResult greedy = searchPlugin(registry, "greedy")->solve(for_astar, limits);
   ASSERT_TRUE(greedy.reached_goal);
   EXPECT_GE(greedy.cost, astar.cost - 1e-12);
@@ -154,7 +116,7 @@ TEST(PlanningSwitchCost, AStarStaysCheapestAndChangesActionLess) {
     PlanningProblem for_astar(domain, spec), for_ucs(domain, spec);
     const SearchResult with = searchPlugin(registry, "astar")->solve(for_astar, limits);
     ASSERT_TRUE(without.reached_goal && with.reached_goal);
-    EXPECT_NEAR(with.cost, uniformCostSearch(for_ucs), 1e-9);
+    EXPECT_NEAR(with.cost, planning_problems::uniformCostSearch(for_ucs), 1e-9);
     EXPECT_LE(changes(with), changes(without));
     fewer += changes(with) < changes(without);
   }
