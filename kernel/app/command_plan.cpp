@@ -1,12 +1,12 @@
 // skillforge plan CONFIG [--json] [--out DIR] [--execute [--seed N]] [--record FILE]: plan a behaviour
 // sequence, print it and draw it; with --execute, run it on the simulator, replanning.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
-#include <cmath>
 
 #include "commands.hpp"
 #include "plan_execution.hpp"
@@ -29,8 +29,16 @@ void printPlan(const kernel::PlanOutcome& plan, const std::filesystem::path& pic
             << "predicted final pose (" << plan.final_pose.x_m << ", " << plan.final_pose.y_m << ") m, "
             << plan.final_pose.theta_deg << " deg; error " << plan.position_error_m << " m, "
             << plan.orientation_error_deg << " deg\n"
-            << "expanded            " << plan.expanded << " states in " << plan.planning_time_ms << " ms\n"
-            << "picture             " << picture.string() << '\n';
+            << "cost                " << plan.cost;
+  if (plan.reached_goal && plan.suboptimality_bound <= 1) std::cout << " (the cheapest)";
+  else if (plan.reached_goal && std::isfinite(plan.suboptimality_bound))
+    std::cout << " (at most " << plan.suboptimality_bound << " x the cheapest)";
+  std::cout << '\n';
+  if (std::isfinite(plan.clearance_m)) std::cout << "nearest obstacle    " << plan.clearance_m << " m along the path\n";
+  std::cout << "expanded            " << plan.expanded << " states in " << plan.planning_time_ms << " ms (set-up "
+            << plan.setup_ms << " ms)\n";
+  if (!plan.stop_reason.empty()) std::cout << "stopped             " << plan.stop_reason << '\n';
+  std::cout << "picture             " << picture.string() << '\n';
 }
 
 }  // namespace

@@ -166,6 +166,10 @@ TEST(PlanCommand, AnUnreachableGoalSaysWhy) {
   ASSERT_EQ(cut.exit_code, 0) << cut.err;
   EXPECT_NE(nlohmann::json::parse(cut.out)["stop_reason"].get<std::string>().find("limits.maxExpansions = 3 ran out"),
             std::string::npos);
+  const auto told = runSkillforge("plan '" + (dir / "plan.cfg").string() + "' --out '" + dir.string() + "'");  // as text
+  ASSERT_EQ(told.exit_code, 0) << told.err;
+  EXPECT_NE(told.out.find("stopped             limits.maxExpansions = 3 ran out before the goal; raise it"), std::string::npos)
+      << told.out;
 }
 
 TEST(PlanCommand, ANegativeClearanceIsRefused) {
