@@ -86,16 +86,17 @@ TEST_F(OptimizeCommand, TheShippedBenchmarkJobRuns) {
 }
 
 // The README's main job, the thesis's side kick optimization with CMA-ES as shipped, cut to its
-// first 300 candidates (x 10 experiments, about 20 s; the whole 1,500 take 2.5 minutes, which is
-// bench/main_job.sh's, with the README's own claims). On the 50 fresh experiments of the
-// validation: the objective (eq. 3.1) at least 1.5 times the hand-made kick's (2.4x measured),
-// the kick longer (1.86 -> 2.10 m), faster and not falling.
+// first 200 candidates (x 10 experiments, about 15 s, 33 s beside a build: 300 took 57 s there,
+// near the 60 s a test may take; the whole 1,500 take 2.5 minutes, which is bench/main_job.sh's,
+// with the README's own claims). On the 50 fresh experiments of the validation: the objective
+// (eq. 3.1) at least 1.5 times the hand-made kick's (2.3x measured), the kick longer (1.86 ->
+// 2.13 m), faster and not falling.
 TEST_F(OptimizeCommand, TheReadmesMainJobImprovesTheSideKick) {
-  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_cmaes.cfg --budget 300 --out " +
+  const auto r = runSkillforge("optimize " + std::string(kSourceDir) + "/configs/thesis/side_kick_cmaes.cfg --budget 200 --out " +
                                (dir / "main").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(readFile(dir / "main" / "summary.json"));
-  EXPECT_EQ(summary["evaluations"], 300);
+  EXPECT_EQ(summary["evaluations"], 200);
   EXPECT_GT(summary["best"]["fitness"].get<double>(), 1.5 * summary["initial_fitness"].get<double>());
   const auto& validated = summary["validation"];
   EXPECT_GE(validated["best"]["fitness"].get<double>(), 1.5 * validated["initial"]["fitness"].get<double>());

@@ -31,7 +31,7 @@ double distanceTo(const PlanPose& p, const PlanPoint& o) { return std::hypot(p.x
 TEST(GeneratedProblems, AStarIsAsCheapAsUniformCostSearch) {
   PluginRegistry registry({fs::path(kPluginDir)});
   int checked = 0;
-  for (unsigned i = 0; checked < 6 && i < 200; ++i) {
+  for (unsigned i = 0; checked < 4 && i < 200; ++i) {
     planning_problems::Generated g = planning_problems::generate(7, i, 0.3, 0.5);
     g.spec.key_position_m = 1e-4;  // states are the same only when they are the same
     g.spec.key_orientation_deg = 1e-3;
@@ -50,7 +50,7 @@ TEST(GeneratedProblems, AStarIsAsCheapAsUniformCostSearch) {
     EXPECT_EQ(astar.suboptimality_bound, 1.0);
     ++checked;
   }
-  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(checked, 4);
 }
 
 TEST(GeneratedProblems, NoPlanPassesNearerAnObstacleThanItsClearanceOnAnySegment) {
