@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+#include <skillforge/large_pages.hpp>
 #include <skillforge/skillforge.hpp>
 
 namespace skillforge::search {

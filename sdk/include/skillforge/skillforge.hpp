@@ -4,7 +4,6 @@
 #include "skillforge/error.hpp"
 #include "skillforge/executor.hpp"
 #include "skillforge/joints.hpp"
-#include "skillforge/large_pages.hpp"
 #include "skillforge/objective.hpp"
 #include "skillforge/optimizer.hpp"
 #include "skillforge/parameters.hpp"
