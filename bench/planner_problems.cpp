@@ -16,8 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "planning_problems.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
+#include "search_plugin.hpp"
 
 namespace {
 
@@ -53,15 +52,8 @@ int main(int argc, char** argv) {
 
   PluginRegistry registry({std::filesystem::path(SKILLFORGE_PLUGIN_DIR)});
   const std::vector<std::string> searches = {"astar", "arastar", "greedy"};
-  std::vector<SelectedPlugin> selected;
   std::vector<std::unique_ptr<SearchMethod>> methods;
-  selected.reserve(searches.size());
-  for (const std::string& name : searches) {
-    Value group = Value::group();
-    group.set("name", Value(name));
-    selected.push_back(selectPlugin(registry, PluginKind::SearchMethod, group));
-    methods.push_back(makeSearchMethod(*selected.back().plugin, SearchMethodContext{selected.back().settings}));
-  }
+  for (const std::string& name : searches) methods.push_back(test::searchPlugin(registry, name));
   std::map<std::string, PlanningDomain> domains;
   for (const char* d : {"domain_I.cfg", "domain_II.cfg"})
     domains.emplace(d, PlanningDomain::read(std::string(SKILLFORGE_SOURCE_DIR) + "/domains/" + d));
@@ -106,23 +98,14 @@ int main(int argc, char** argv) {
                 *std::max_element(ms.begin(), ms.end()), median(expansions),
                 *std::max_element(expansions.begin(), expansions.end()));
   }
-  // Exactness, on problems small enough for a search without a heuristic: goals within 0.5 m,
-  // exact state identity, the clearance alone (as the tests do).
+  // Exactness, on problems small enough for a search without a heuristic (as the tests do).
   for (unsigned i = 0; checked < static_cast<int>(checks) && i < 50 * checks; ++i) {
-    planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);
-    g.spec.key_position_m = 1e-4;
-    g.spec.key_orientation_deg = 1e-3;
-    g.spec.obstacle_weight = 0;
-    const PlanningDomain& domain = domains.at(g.domain);
-    PlanningProblem for_astar(domain, g.spec), for_ucs(domain, g.spec);
-    SearchLimits generous;
-    generous.max_expansions = 300000;
-    const SearchResult best = methods[0]->solve(for_astar, generous);
-    if (!best.reached_goal || best.cost > 1.0) continue;
-    const double ucs = planning_problems::uniformCostSearch(for_ucs, 2000000);
+    const planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);
+    const auto check = planning_problems::compareWithUniformCost(domains.at(g.domain), g, *methods[0]);
+    if (!check) continue;
     ++checked;
-    if (std::abs(ucs - best.cost) <= 1e-9 * std::max(1.0, ucs)) ++equal;
-    else std::printf("small problem %u: uniform-cost search %.9f, A* %.9f\n", i, ucs, best.cost);
+    if (std::abs(check->uniform_cost - check->astar.cost) <= 1e-9 * std::max(1.0, check->uniform_cost)) ++equal;
+    else std::printf("small problem %u: uniform-cost search %.9f, A* %.9f\n", i, check->uniform_cost, check->astar.cost);
   }
   std::printf("\nA* = uniform-cost search on %d of %d small problems; greedy's cost / A*'s: median %.2f, worst %.2f\n",
               equal, checked, median(greedy_ratios), worst_ratio);

@@ -30,24 +30,14 @@ double distanceTo(const PlanPose& p, const PlanPoint& o) { return std::hypot(p.x
 
 TEST(GeneratedProblems, AStarIsAsCheapAsUniformCostSearch) {
   PluginRegistry registry({fs::path(kPluginDir)});
+  const auto astar = searchPlugin(registry, "astar");
   int checked = 0;
   for (unsigned i = 0; checked < 4 && i < 200; ++i) {
-    planning_problems::Generated g = planning_problems::generate(7, i, 0.3, 0.5);
-    g.spec.key_position_m = 1e-4;  // states are the same only when they are the same
-    g.spec.key_orientation_deg = 1e-3;
-    // The clearance alone: with the soft penalty (up to 1 per state, a plan's time is about
-    // 0.1) the search without a heuristic would try millions of states cheaper than it.
-    g.spec.obstacle_weight = 0;
-    const PlanningDomain domain = PlanningDomain::read(domainFile(g.domain));
-    PlanningProblem for_astar(domain, g.spec), for_ucs(domain, g.spec);
-    SearchLimits limits;
-    limits.max_expansions = 300000;
-    const SearchResult astar = searchPlugin(registry, "astar")->solve(for_astar, limits);
-    // Small ones only: a plan of about the reference time (a cost near 1), not a long detour
-    // out of a start boxed in by the clearance, which uniform-cost search cannot afford.
-    if (!astar.reached_goal || astar.cost > 1.0) continue;
-    EXPECT_NEAR(astar.cost, planning_problems::uniformCostSearch(for_ucs, 2000000), 1e-9) << "problem " << i;
-    EXPECT_EQ(astar.suboptimality_bound, 1.0);
+    const planning_problems::Generated g = planning_problems::generate(7, i, 0.3, 0.5);
+    const auto check = planning_problems::compareWithUniformCost(PlanningDomain::read(domainFile(g.domain)), g, *astar);
+    if (!check) continue;
+    EXPECT_NEAR(check->astar.cost, check->uniform_cost, 1e-9) << "problem " << i;
+    EXPECT_EQ(check->astar.suboptimality_bound, 1.0);
     ++checked;
   }
   EXPECT_EQ(checked, 4);
@@ -152,16 +142,10 @@ TEST(PlanCommand, ReportsCostClearanceAndTheToleranceUsed) {
   EXPECT_GE(plan["planning_time_ms"].get<double>(), 0);
 }
 
-TEST(PlanCommand, AnUnreachableGoalSaysWhy) {
+// A cut-off search names the limit to raise, in JSON and in text (an unreachable goal's reason:
+// PlanCommand.AnUnreachableGoalIsReportedWithTheNearestPlan).
+TEST(PlanCommand, ASearchCutOffByItsLimitSaysWhich) {
   const auto dir = testDir();
-  writeConfig(dir, "turns.cfg", "ActionsDescription = ( (\"Turn\", [], [], 0.3, 0.0, 0.0, 20.0) );\n");
-  const auto file = writeConfig(dir, "plan.cfg",
-      "domain = \"turns.cfg\";\nstart = { x = 0.0; y = 0.0; theta = 0.0; };\ngoal = { x = 2.0; y = 0.0; theta = 60.0; };\n");
-  const auto r = runSkillforge("plan '" + file + "' --json --out '" + dir.string() + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto plan = nlohmann::json::parse(r.out);
-  EXPECT_FALSE(plan["reached_goal"].get<bool>());
-  EXPECT_NE(plan["stop_reason"].get<std::string>().find("no sequence of the domain's actions reaches the goal"), std::string::npos);
   const auto cut = runSkillforge("plan '" + planFile(dir, "limits = { maxExpansions = 3; };\n") + "' --json --out '" + dir.string() + "'");
   ASSERT_EQ(cut.exit_code, 0) << cut.err;
   EXPECT_NE(nlohmann::json::parse(cut.out)["stop_reason"].get<std::string>().find("limits.maxExpansions = 3 ran out"),

@@ -214,6 +214,7 @@ TEST(PlanCommand, AnUnreachableGoalIsReportedWithTheNearestPlan) {
   const auto plan = nlohmann::json::parse(r.out);
   EXPECT_FALSE(plan["reached_goal"].get<bool>());
   EXPECT_NEAR(plan["final_pose"]["theta_deg"].get<double>(), 60.0, 15.0);  // as near as it can get
+  EXPECT_NE(plan["stop_reason"].get<std::string>().find("no sequence of the domain's actions reaches the goal"), std::string::npos);
 }
 
 struct BadDomain {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <queue>
 #include <random>
 #include <string>
@@ -83,6 +84,30 @@ inline double uniformCostSearch(SearchProblem& problem, std::size_t max_expansio
     }
   }
   return INFINITY;
+}
+
+// A*'s cost beside uniform-cost search's on problem `g` made exact: states the same only when
+// they are the same, and the clearance alone (with the soft penalty, up to 1 per state against
+// a plan's time of about 0.1, the search without a heuristic would try millions of states
+// cheaper than it). Only small problems are compared: a plan of about the reference time (a
+// cost near 1), not a long detour out of a start boxed in by the clearance, which uniform-cost
+// search cannot afford; for others, nothing.
+struct ExactnessCheck {
+  SearchResult astar;
+  double uniform_cost;
+};
+inline std::optional<ExactnessCheck> compareWithUniformCost(const kernel::PlanningDomain& domain, Generated g,
+                                                           SearchMethod& astar) {
+  g.spec.key_position_m = 1e-4;
+  g.spec.key_orientation_deg = 1e-3;
+  g.spec.obstacle_weight = 0;
+  kernel::PlanningProblem for_astar(domain, g.spec), for_ucs(domain, g.spec);
+  SearchLimits limits;
+  limits.max_expansions = 300000;
+  ExactnessCheck check{astar.solve(for_astar, limits), 0};
+  if (!check.astar.reached_goal || check.astar.cost > 1.0) return std::nullopt;
+  check.uniform_cost = uniformCostSearch(for_ucs, 2000000);
+  return check;
 }
 
 }  // namespace skillforge::planning_problems
