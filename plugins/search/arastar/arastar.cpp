@@ -28,21 +28,17 @@ class AnytimeAStar final : public skillforge::SearchMethod {
       if (best.reached_goal) options.prune_at = best.cost;
       skillforge::SearchResult r = bestFirst(problem, left, options);
       spent += r.expansions;
-      if (r.reached_goal) {
-        best = std::move(r);  // pruned at the old cost, so it is cheaper
-      } else if (!best.reached_goal) {
-        best = std::move(r);  // the nearest so far
-      } else if (r.stop == skillforge::SearchStop::Exhausted) {
-        best.suboptimality_bound = 1;  // every state that could lead to a cheaper plan was expanded
-        best.expansions = spent;
-        break;
-      }
+      const skillforge::SearchStop stop = r.stop;
+      // A plan found was pruned at the old cost, so it is cheaper; without one, the nearest so far.
+      const bool proved = best.reached_goal && !r.reached_goal && stop == skillforge::SearchStop::Exhausted;
+      if (r.reached_goal || !best.reached_goal) best = std::move(r);
+      if (proved) best.suboptimality_bound = 1;  // every state that could lead to a cheaper plan was expanded
       best.expansions = spent;
-      if (r.stop == skillforge::SearchStop::Expansions || r.stop == skillforge::SearchStop::Time) {
+      if (stop == skillforge::SearchStop::Expansions || stop == skillforge::SearchStop::Time) {
         if (best.reached_goal) best.stop = skillforge::SearchStop::Goal;
         break;
       }
-      if (w <= 1.0 || (!best.reached_goal && r.stop == skillforge::SearchStop::Exhausted)) break;
+      if (w <= 1.0 || stop == skillforge::SearchStop::Exhausted) break;  // the cheapest, or nothing to find
       left.max_expansions = limits.max_expansions - spent;
     }
     return best;
