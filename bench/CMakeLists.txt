@@ -26,7 +26,6 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 add_executable(skillforge_bench_optimizers optimizers/optimizers_bench.cpp optimizers/cells.cpp
                optimizers/report.cpp optimizers/skillforge_contestants.cpp)
-target_include_directories(skillforge_bench_optimizers PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 target_link_libraries(skillforge_bench_optimizers PRIVATE skillforge_kernel CLI11::CLI11 fmt::fmt)
 target_compile_definitions(skillforge_bench_optimizers PRIVATE
   SKILLFORGE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTALL_DIR}")

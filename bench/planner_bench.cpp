@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "plan_job.hpp"
+#include "planning/plan_job.hpp"
 
 namespace {
 

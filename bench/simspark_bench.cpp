@@ -23,8 +23,8 @@
 
 #include "agent_messages.hpp"
 #include "monitor_commands.hpp"
-#include "plugin_objects.hpp"
-#include "run_job.hpp"
+#include "core/plugin_objects.hpp"
+#include "optimization/run_job.hpp"
 #include "server_installation.hpp"
 #include "server_process.hpp"
 #include "tcp_connection.hpp"

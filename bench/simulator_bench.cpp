@@ -15,7 +15,7 @@
 #include <mutex>
 #include <string>
 
-#include "run_job.hpp"
+#include "optimization/run_job.hpp"
 
 namespace {
 

@@ -104,6 +104,8 @@ add_subdirectory(simbody_internal)
 
 add_test(NAME structure.include_boundaries
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/structure/include_boundaries.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME structure.kernel_layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/structure/kernel_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME examples.third_party_optimizer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/third_party_optimizer.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/third_party)

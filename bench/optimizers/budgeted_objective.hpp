@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "benchmark_problem.hpp"
+#include "optimization/benchmark_problem.hpp"
 #include "skillforge/random.hpp"
 
 namespace skillforge::bench {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmark_problem.hpp"
+#include "optimization/benchmark_problem.hpp"
 
 namespace skillforge::bench {
 

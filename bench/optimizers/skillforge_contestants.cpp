@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "contestants.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_registry.hpp"
-#include "plugin_selection.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_registry.hpp"
+#include "core/plugin_selection.hpp"
 
 namespace skillforge::bench {
 namespace {

@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
-#include "calibration.hpp"
+#include "tools/calibration.hpp"
 #include "commands.hpp"
 #include "experiment_options.hpp"
 #include "skillforge/error.hpp"

@@ -4,11 +4,11 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "config_file.hpp"
-#include "optimize_job.hpp"
-#include "plan_execution.hpp"
-#include "plan_job.hpp"
-#include "run_job.hpp"
+#include "core/config_file.hpp"
+#include "optimization/optimize_job.hpp"
+#include "planning/plan_execution.hpp"
+#include "planning/plan_job.hpp"
+#include "optimization/run_job.hpp"
 #include "experiment_options.hpp"
 
 namespace skillforge::cli {

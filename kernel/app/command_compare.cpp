@@ -8,10 +8,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "path_overlay.hpp"
-#include "simulator_comparison.hpp"
+#include "report/path_overlay.hpp"
+#include "tools/simulator_comparison.hpp"
 #include "experiment_options.hpp"
-#include "trace_writer.hpp"
+#include "experiment/trace_writer.hpp"
 
 namespace skillforge::cli {
 namespace {

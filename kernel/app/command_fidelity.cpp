@@ -6,11 +6,11 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "config_file.hpp"
-#include "fidelity.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
-#include "recording_fidelity.hpp"
+#include "core/config_file.hpp"
+#include "tools/fidelity.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
+#include "tools/recording_fidelity.hpp"
 #include "experiment_options.hpp"
 
 namespace skillforge::cli {

@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
-#include "optimize_job.hpp"
+#include "optimization/optimize_job.hpp"
 #include "experiment_options.hpp"
 
 namespace skillforge::cli {

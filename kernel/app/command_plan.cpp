@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "plan_execution.hpp"
-#include "plan_job.hpp"
-#include "replay_recorder.hpp"
-#include "plan_replay.hpp"
-#include "plan_svg.hpp"
+#include "planning/plan_execution.hpp"
+#include "planning/plan_job.hpp"
+#include "report/replay_recorder.hpp"
+#include "planning/plan_replay.hpp"
+#include "planning/plan_svg.hpp"
 #include "experiment_options.hpp"
 #include "skillforge/error.hpp"
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "plugin_registry.hpp"
+#include "core/plugin_registry.hpp"
 
 namespace skillforge::cli {
 namespace {

@@ -5,12 +5,12 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "experiment_json.hpp"
-#include "run_job.hpp"
-#include "run_summary.hpp"
-#include "replay_recorder.hpp"
-#include "trace_writer.hpp"
-#include "trajectory_plot.hpp"
+#include "experiment/experiment_json.hpp"
+#include "optimization/run_job.hpp"
+#include "experiment/run_summary.hpp"
+#include "report/replay_recorder.hpp"
+#include "experiment/trace_writer.hpp"
+#include "report/trajectory_plot.hpp"
 #include "experiment_options.hpp"
 
 namespace skillforge::cli {

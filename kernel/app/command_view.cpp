@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "frame_strip.hpp"
-#include "replay.hpp"
-#include "viewer_page.hpp"
+#include "report/frame_strip.hpp"
+#include "report/replay.hpp"
+#include "report/viewer_page.hpp"
 
 namespace skillforge::cli {
 

@@ -3,7 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 
-#include "plugin_selection.hpp"
+#include "core/plugin_selection.hpp"
 
 namespace skillforge::cli {
 

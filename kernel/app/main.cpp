@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "crash_report.hpp"
-#include "nearest_name.hpp"
+#include "core/crash_report.hpp"
+#include "core/nearest_name.hpp"
 #include "skillforge/error.hpp"
 #include "skillforge/version.hpp"
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
-#include "csv.hpp"
-#include "replay.hpp"
+#include "core/csv.hpp"
+#include "report/replay.hpp"
 #include "run_command.hpp"
 
 namespace skillforge::test {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "config_file.hpp"
+#include "core/config_file.hpp"
 #include "run_command.hpp"
 
 using namespace skillforge;

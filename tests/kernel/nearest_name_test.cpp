@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "nearest_name.hpp"
+#include "core/nearest_name.hpp"
 
 using skillforge::kernel::nearestName;
 

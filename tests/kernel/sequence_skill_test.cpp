@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "sequence_skill.hpp"
+#include "experiment/sequence_skill.hpp"
 
 namespace skillforge::kernel {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "svg_chart.hpp"
+#include "report/svg_chart.hpp"
 
 using namespace skillforge::kernel;
 

@@ -7,10 +7,10 @@
 #include <memory>
 #include <gtest/gtest.h>
 
-#include "config_file.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
-#include "plugin_registry.hpp"
+#include "core/config_file.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
+#include "core/plugin_registry.hpp"
 #include "run_command.hpp"
 
 namespace skillforge::test {

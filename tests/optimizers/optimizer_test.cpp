@@ -2,9 +2,9 @@
 // tabu, the annealing acceptance rule), and a seed repeats it exactly.
 #include <Eigen/Dense>
 
-#include "config_file.hpp"
+#include "core/config_file.hpp"
 #include "optimizer_fixture.hpp"
-#include "plugin_selection.hpp"
+#include "core/plugin_selection.hpp"
 
 namespace skillforge::test {
 namespace {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
-#include "plan_job.hpp"
+#include "planning/plan_job.hpp"
 #include "planning_problems.hpp"
 #include "run_command.hpp"
 #include "search_plugin.hpp"

@@ -11,7 +11,7 @@
 
 #include "agent_messages.hpp"
 #include "capture_transcript.hpp"
-#include "csv.hpp"
+#include "core/csv.hpp"
 #include "framing.hpp"
 #include "monitor_commands.hpp"
 #include "monitor_state.hpp"

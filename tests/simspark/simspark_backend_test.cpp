@@ -13,10 +13,10 @@
 
 #include "agent_messages.hpp"
 #include "capture_transcript.hpp"
-#include "plugin_objects.hpp"
+#include "core/plugin_objects.hpp"
 #include "tcp_connection.hpp"
-#include "plugin_registry.hpp"
-#include "plugin_selection.hpp"
+#include "core/plugin_registry.hpp"
+#include "core/plugin_selection.hpp"
 #include "cli_expect.hpp"
 #include "run_command.hpp"
 

@@ -1,9 +1,9 @@
 // The Simbody NAO against the official server's recordings (tests/data/simspark-captures, from
 // rcssserver3d 0.7.3): what already matches, asserted; the rest is in docs/fidelity.md.
-#include "config_file.hpp"
-#include "fidelity.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
+#include "core/config_file.hpp"
+#include "tools/fidelity.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
 #include "simbody_fixture.hpp"
 
 namespace skillforge::test {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "plugin_registry.hpp"
-#include "recording_fidelity.hpp"
+#include "core/plugin_registry.hpp"
+#include "tools/recording_fidelity.hpp"
 #include "run_command.hpp"
 
 namespace skillforge::test {

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiment_json.hpp"
+#include "experiment/experiment_json.hpp"
 #include "simbody_fixture.hpp"
 
 namespace skillforge::test {

@@ -5,9 +5,9 @@
 #include <string>
 #include <gtest/gtest.h>
 
-#include "experiment_setup.hpp"
+#include "experiment/experiment_setup.hpp"
 #include "run_command.hpp"
-#include "run_job.hpp"
+#include "optimization/run_job.hpp"
 
 namespace skillforge::test {
 

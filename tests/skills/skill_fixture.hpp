@@ -8,9 +8,9 @@
 #include <set>
 #include <string>
 
-#include "config_file.hpp"
-#include "plugin_objects.hpp"
-#include "plugin_registry.hpp"
+#include "core/config_file.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_registry.hpp"
 #include "run_command.hpp"
 #include "skillforge/skill.hpp"
 

@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "planning_problem.hpp"
+#include "planning/planning_problem.hpp"
 
 namespace skillforge::planning_problems {
 

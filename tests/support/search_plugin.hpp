@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "plugin_objects.hpp"
-#include "plugin_selection.hpp"
+#include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
 
 namespace skillforge::test {
 

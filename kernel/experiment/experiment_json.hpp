@@ -1,0 +1,15 @@
+// Experiment data as JSON, with the field names users and objectives see (units in names).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/experiment.hpp"
+
+namespace skillforge::kernel {
+
+nlohmann::ordered_json toJson(const ExperimentData& data);
+// The inverse, for data `skillforge run --json` wrote. Throws InputError naming `where` and the
+// field for what is missing or of the wrong type.
+ExperimentData experimentFromJson(const nlohmann::json& json, const std::string& where);
+
+}  // namespace skillforge::kernel

@@ -1,0 +1,111 @@
+#include "tools/recording_fidelity.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "experiment/experiment_json.hpp"
+#include "optimization/run_job.hpp"
+
+namespace skillforge::kernel {
+namespace {
+
+RecordingKind kindOf(const std::string& name) {
+  if (name.rfind("walk_", 0) == 0) return RecordingKind::Walk;
+  if (name.rfind("ball_roll", 0) == 0) return RecordingKind::BallRoll;
+  if (name.find("kick") != std::string::npos || name.find("strike") != std::string::npos) return RecordingKind::Kick;
+  return RecordingKind::Probe;
+}
+
+double ballDistance(const ExperimentData& d) { return std::hypot(d.ball_displacement_m.x, d.ball_displacement_m.y); }
+
+std::string number(double v, int precision = 3) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+std::vector<std::string> missesOf(const RecordingFidelity& r) {
+  std::vector<std::string> misses;
+  if (r.server.fell != r.simulated.fell)
+    misses.push_back(std::string("falls disagree (the server's robot ") + (r.server.fell ? "fell" : "stood") + ")");
+  if (r.kind == RecordingKind::Kick || r.kind == RecordingKind::BallRoll) {
+    const double server = ballDistance(r.server), error = std::abs(ballDistance(r.simulated) - server);
+    if (error > std::max(0.10 * server, 0.15))
+      misses.push_back("ball distance " + number(ballDistance(r.simulated)) + " m against " + number(server) + " m");
+  }
+  if (r.kind == RecordingKind::Walk && !r.server.fell) {  // a fallen robot's turn is its roll on the ground
+    const double server = std::hypot(r.server.agent_displacement_m.x, r.server.agent_displacement_m.y);
+    if (r.displacement_error_m > std::max(0.10 * server, 0.10))
+      misses.push_back("displacement off by " + number(r.displacement_error_m) + " m (of " + number(server) + " m)");
+    if (std::abs(r.difference.agent_turn_deg) > 15)
+      misses.push_back("turn off by " + number(r.difference.agent_turn_deg, 1) + " deg");
+  }
+  if (r.kind == RecordingKind::Probe) {
+    const std::size_t worst = r.difference.worstJoint();
+    if (!(r.difference.joint_angle_rms_per_joint_deg[worst] <= 2.0))
+      misses.push_back(std::string(kJoints[worst].name) + " " + number(r.difference.joint_angle_rms_per_joint_deg[worst], 2) +
+                       " deg RMS");
+    if (!(r.difference.torso_height_rms_m <= 0.01))
+      misses.push_back("torso height " + number(r.difference.torso_height_rms_m, 4) + " m RMS");
+  }
+  return misses;
+}
+
+}  // namespace
+
+const char* toString(RecordingKind kind) {
+  switch (kind) {
+    case RecordingKind::Probe: return "probe";
+    case RecordingKind::Kick: return "kick";
+    case RecordingKind::Walk: return "walk";
+    case RecordingKind::BallRoll: return "ball";
+  }
+  return "?";
+}
+
+std::vector<RecordingFidelity> measureRecordings(const std::vector<ServerRecording>& recordings, PluginRegistry& registry,
+                                                 const std::optional<Value>& simulator) {
+  std::vector<RecordingFidelity> out;
+  for (const ServerRecording& recording : recordings) {
+    RunJob job(recording.config, registry, std::nullopt, {simulator, {}, {}});
+    const auto sim = job.setup().makeSimulator(job.seed());
+    const ExperimentRecording simulated = recordExperiment(job.setup(), *sim, RunJob::experimentSeed(job.seed(), 0));
+    RecordingFidelity r;
+    r.name = recording.name;
+    r.set = recording.set;
+    r.kind = kindOf(recording.name);
+    r.server = recording.server.data;
+    r.simulated = simulated.data;
+    r.difference = compareRecordings(recording.server, simulated);
+    r.displacement_error_m = std::hypot(r.difference.agent_dx_m, r.difference.agent_dy_m);
+    r.misses = missesOf(r);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+nlohmann::ordered_json toJson(const std::vector<RecordingFidelity>& results) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const RecordingFidelity& r : results) {
+    const std::size_t worst = r.difference.worstJoint();
+    all.push_back({{"name", r.name},
+                   {"set", r.set},
+                   {"kind", toString(r.kind)},
+                   {"holds", r.misses.empty()},
+                   {"misses", r.misses},
+                   {"server", toJson(r.server)},
+                   {"simulated", toJson(r.simulated)},
+                   {"cycles_compared", r.difference.cycles_compared},
+                   {"joint_angle_rms_deg", r.difference.joint_angle_rms_deg},
+                   {"worst_joint", kJoints[worst].name},
+                   {"worst_joint_rms_deg", r.difference.joint_angle_rms_per_joint_deg[worst]},
+                   {"torso_height_rms_m", r.difference.torso_height_rms_m},
+                   {"displacement_error_m", r.displacement_error_m},
+                   {"turn_error_deg", r.difference.agent_turn_deg}});
+  }
+  return all;
+}
+
+}  // namespace skillforge::kernel
