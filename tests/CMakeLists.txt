@@ -35,6 +35,7 @@ add_executable(skillforge_tests
   kernel/benchmark_problem_test.cpp
   kernel/config_file_test.cpp
   kernel/nearest_name_test.cpp
+  kernel/plugin_defaults_test.cpp
   kernel/svg_chart_test.cpp
   kernel/sequence_skill_test.cpp
   cli/bad_config_test.cpp

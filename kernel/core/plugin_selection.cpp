@@ -1,14 +1,26 @@
 #include "core/plugin_selection.hpp"
 
 #include "core/config_file.hpp"
+#include "core/plugin_defaults.hpp"
 
 namespace skillforge::kernel {
 
+std::string pluginGroupHelp(PluginKind kind, const std::string& purpose) {
+  const char* fallback = defaultPluginName(kind);
+  return purpose + ": { name = \"...\"; its settings }" + (fallback ? std::string(" (default: ") + fallback + ")" : "");
+}
+
 SelectedPlugin selectPlugin(PluginRegistry& registry, PluginKind kind, const Value& group) {
   const Value* name = group.find("name");
-  if (!name)
+  if (!name) {
+    if (const char* fallback = defaultPluginName(kind)) {
+      Value named = group;
+      named.set("name", Value(fallback));
+      return selectPlugin(registry, kind, named);
+    }
     throw InputError(group.where.describe() + ": '" + group.path + "' needs name = \"...\" (the " +
                      toString(kind) + " plugin to use; `skillforge plugins` lists them)");
+  }
   if (!name->is(Value::Type::String))
     throw InputError(name->where.describe() + ": '" + name->path + "' must be a string");
 
@@ -34,7 +46,6 @@ Value readSimulatorFile(const std::filesystem::path& file) {
 
 SelectedPlugin selectSimulator(PluginRegistry& registry, Value group, const std::optional<Value>& replacement) {
   if (replacement) group = *replacement;
-  if (!group.find("name")) group.set("name", Value("simbody"));
   return selectPlugin(registry, PluginKind::Simulator, group);
 }
 

@@ -11,7 +11,7 @@ namespace skillforge::kernel {
 
 SettingsSchema ExperimentSetup::schema() {
   return {
-      {"simulator", Value::group(), "the simulator: { name = \"simbody\"; its settings } (default: simbody)"},
+      {"simulator", Value::group(), pluginGroupHelp(PluginKind::Simulator, "the simulator")},
       requiredSetting("behaviour", Value::group(),
                       "the behaviour: { file = \"....xml\"; model = \"slot\" (default: from its type); "
                       "the skill model's settings }"),

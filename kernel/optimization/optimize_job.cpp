@@ -53,7 +53,7 @@ SettingsSchema OptimizeJob::schema() {
                   "plugin files to load besides the search path (relative to this config)"),
       {"problem", Value::group(), "a benchmark function to optimize instead of a behaviour"},
       requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings } or \"name\""),
-      {"executor", Value::group(), "how batches are evaluated: { name = \"serial\" | \"threads\" | \"mpi\"; ... }"},
+      {"executor", Value::group(), pluginGroupHelp(PluginKind::Executor, "how batches are evaluated")},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
       {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
       {"objective", Value::group(),
@@ -110,9 +110,7 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
   validation_experiments_ = static_cast<std::uint64_t>(config.integer("validation"));
 
   algorithm_ = selectPlugin(registry, PluginKind::Optimizer, config.at("algorithm"));
-  Value executor_group = config.at("executor");
-  if (!executor_group.find("name")) executor_group.set("name", Value("serial"));
-  executor_ = selectPlugin(registry, PluginKind::Executor, executor_group);
+  executor_ = selectPlugin(registry, PluginKind::Executor, config.at("executor"));
 
   optimizer_ = makeOptimizer(*algorithm_.plugin,
                              OptimizerContext{algorithm_.settings, problem_->space(), deriveSeed(seed_, 0)});

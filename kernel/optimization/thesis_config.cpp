@@ -5,6 +5,7 @@
 #include "experiment/behaviour_file.hpp"
 #include "core/config_file.hpp"
 #include "core/nearest_name.hpp"
+#include "core/plugin_defaults.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -56,6 +57,17 @@ bool inSchema(const SettingsSchema& schema, const std::string& key) {
   return std::any_of(schema.begin(), schema.end(), [&](const SettingSpec& s) { return s.key == key; });
 }
 
+// Whether the simulator the config's `simulator` group selects takes `key`. An unknown name
+// answers no: selecting the simulator then says what is wrong with it.
+bool simulatorTakes(PluginRegistry& registry, const Value& simulator, const std::string& key) {
+  const Value* given = simulator.find("name");
+  if (given && !given->is(Value::Type::String)) return false;
+  const Value name = given ? *given : Value(defaultPluginName(PluginKind::Simulator));
+  const std::vector<std::string> known = registry.namesOf(PluginKind::Simulator);
+  if (std::find(known.begin(), known.end(), name.asString()) == known.end()) return false;
+  return inSchema(*registry.get(PluginKind::Simulator, name).info().schema, key);
+}
+
 }  // namespace
 
 Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const SettingsSchema& known) {
@@ -79,18 +91,18 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
     if (config.find("executor"))
       throw InputError(threads->where.describe() + ": give 'numThread' or 'executor', not both");
     Value& executor = groupOf(config, "executor");
-    executor.set("name", Value(threads->asInt() > 1 ? "threads" : "serial"));
+    executor.set("name", Value(threads->asInt() > 1 ? kThreadPoolExecutor : defaultPluginName(PluginKind::Executor)));
     if (threads->asInt() > 1) {
-      threads->path = "executor.threads";
-      executor.set("threads", *threads);
+      threads->path = std::string("executor.") + kThreadPoolSizeKey;
+      executor.set(kThreadPoolSizeKey, *threads);
     }
   }
-  // The thesis restarted its SimSpark server now and then: so does the simspark simulator. The
-  // embedded one has no server, and the key means nothing to it.
+  // The thesis restarted its SimSpark server now and then: the key goes to a simulator that runs
+  // a server (its schema takes it), and means nothing to one that has none.
   if (std::optional<Value> restart = take(config, "serverRestartTime")) {
     const Value* simulator = config.find("simulator");
-    const Value* name = simulator && simulator->is(Value::Type::Group) ? simulator->find("name") : nullptr;
-    if (name && name->is(Value::Type::String) && name->asString() == "simspark" && !simulator->find("serverRestartTime")) {
+    if (simulator && simulator->is(Value::Type::Group) && !simulator->find("serverRestartTime") &&
+        simulatorTakes(registry, *simulator, "serverRestartTime")) {
       restart->path = "simulator.serverRestartTime";
       groupOf(config, "simulator").set("serverRestartTime", *restart);
     }

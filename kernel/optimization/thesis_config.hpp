@@ -3,13 +3,14 @@
 //   behavior, type                  -> behaviour = { file; model }
 //   numExp, waitBefore, waitAfter, useGyroStabilization, beamBall -> experiment = { ... }
 //   nMax                            -> budget = { iterations }
-//   numThread                       -> executor = { name = "threads"; threads }
+//   numThread                       -> executor = { name = "threads"; threads } (1: the default executor)
 //   algorithm = "hcr" (a string)    -> algorithm = { name = "hcr" }
 //   minChange, maxChange, minChangeDelta, maxChangeDelta, and any key the algorithm's plugin
 //   takes (popSize, nElite, pMutate, pCrossover, temperature, cool, saRestart, listsize, ...)
 //                                   -> algorithm = { ... }
 //   any key the behaviour's skill model takes (slots, joints, symmetry, ...) -> behaviour
-//   serverRestartTime               -> ignored: there is no server to restart
+//   serverRestartTime               -> simulator, when its plugin takes it (one that runs a server);
+//                                      ignored otherwise: there is no server to restart
 // A key given both ways is an error naming both lines.
 #pragma once
 

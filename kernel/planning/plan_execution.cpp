@@ -5,6 +5,7 @@
 
 #include "core/config_file.hpp"
 #include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
 #include "experiment/sequence_skill.hpp"
 
 namespace skillforge::kernel {
@@ -18,7 +19,7 @@ PlanPose poseOf(const GroundTruth& truth) {
 
 SettingsSchema PlanExecutor::schema() {
   return {
-      {"simulator", Value::group(), "the simulator: { name = \"simbody\"; its settings } (default: simbody)"},
+      {"simulator", Value::group(), pluginGroupHelp(PluginKind::Simulator, "the simulator")},
       {"prepare", Value(""), "a behaviour run right after the beam (relative to this config; empty: none)"},
       {"waitBefore", Value(0.5), "seconds to stand after it, before the first plan", 0, 60},
       {"replan", Value("behaviour"),

@@ -29,7 +29,7 @@ SettingsSchema PlanJob::schema() {
       {"name", Value("plan"), "names the plan (its folder for trajectory.svg)"},
       listSetting("plugins", Value::Type::String, {}, "plugin files to load besides the search path"),
       requiredSetting("domain", Value(""), "the planning domain file (relative to this config)"),
-      {"search", Value::group(), "the search plugin: { name = \"astar\" | \"greedy\"; } (default astar)"},
+      {"search", Value::group(), pluginGroupHelp(PluginKind::SearchMethod, "the search plugin")},
       {"limits", Value::group(), "{ maxExpansions = 100000; maxTime = 0; } (maxTime in s, 0: no wall-clock limit)"},
       requiredSetting("start", Value::group(), "{ x; y; theta; previous = \"Front\" (optional) }"),
       {"ball", Value::group(), "{ x; y; } where the ball is (default: the goal, 0.5 m ahead)"},
@@ -135,9 +135,7 @@ PlanJob::PlanJob(const std::filesystem::path& config_file, PluginRegistry& regis
   limits_.max_expansions = static_cast<std::size_t>(limits.integer("maxExpansions"));
   if (limits.real("maxTime") > 0) limits_.max_time_s = limits.real("maxTime");
 
-  Value search = config.at("search");
-  if (!search.find("name")) search.set("name", Value("astar"));
-  search_ = selectPlugin(registry, PluginKind::SearchMethod, search);
+  search_ = selectPlugin(registry, PluginKind::SearchMethod, config.at("search"));
   method_ = makeSearchMethod(*search_.plugin, SearchMethodContext{search_.settings});
 }
 

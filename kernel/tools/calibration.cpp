@@ -8,6 +8,7 @@
 #include "core/config_file.hpp"
 #include "experiment/joint_controller.hpp"
 #include "core/plugin_objects.hpp"
+#include "core/plugin_selection.hpp"
 #include "skillforge/random.hpp"
 
 namespace skillforge::kernel {
@@ -19,7 +20,7 @@ constexpr double kMaxRun_s = 30;  // one run of a behaviour longer than this is 
 
 SettingsSchema calibrationSchema() {
   return {
-      {"simulator", Value::group(), "the simulator: { name = \"simbody\"; its settings } (default: simbody, fast)"},
+      {"simulator", Value::group(), pluginGroupHelp(PluginKind::Simulator, "the simulator")},
       {"prepare", Value(""), "a behaviour run right after the beam (relative to the domain file)"},
       {"waitBefore", Value(0.5), "seconds to stand after it", 0, 60},
       {"repetitions", Value(5), "experiments per action (each with its own noise seed)", 1, 1000},

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The kernel knows interfaces only and plugins know the SDK only: no plugin source includes a
-# kernel header, and the kernel includes no plugin header. One pass over the includes (a grep
-# per file and header took minutes on a busy machine).
+# kernel header, the kernel includes no plugin header and names no plugin but in its table of
+# defaults. One pass over the includes (a grep per file and header took minutes on a busy machine).
 set -euo pipefail
 root=$1
 cd "$root"
@@ -29,6 +29,14 @@ bad=$(offending "$plugin_headers" <<< "$kernel_includes")
 [ -z "$bad" ] || { echo "kernel source includes a plugin header: $bad"; status=1; }
 bad=$(awk -F'\t' '$2 ~ /plugins\// { print $1 " -> " $2 }' <<< "$kernel_includes")
 [ -z "$bad" ] || { echo "kernel source includes from the plugin tree: $bad"; status=1; }
+
+# Nor does the kernel name a simulator, optimizer, executor or search plugin (a quoted name in
+# code, not in a comment), but in its one table of defaults.
+names=$(find plugins/simulators plugins/optimizers plugins/executors plugins/search -mindepth 1 -maxdepth 1 -type d \
+          -not -name common -printf '%f\n' | sort -u | paste -sd'|')
+bad=$(grep -rnE "\"($names)\"" kernel --exclude-dir=viewer --include='*.cpp' --include='*.hpp' | grep -vE '^[^:]+:[0-9]+: *//' |
+      grep -v '^kernel/core/plugin_defaults.hpp:' || true)
+[ -z "$bad" ] || { echo "kernel source names a plugin outside kernel/core/plugin_defaults.hpp: $bad"; status=1; }
 
 [ $status -eq 0 ] && echo "include boundaries hold"
 exit $status

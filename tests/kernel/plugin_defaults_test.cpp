@@ -1,0 +1,52 @@
+// The plugins a config gets without naming them, all from core/plugin_defaults.hpp, and the
+// thesis's keys that choose or reach a plugin: numThread picks the executor, serverRestartTime
+// goes to a simulator that takes it.
+#include <gtest/gtest.h>
+
+#include "core/config_file.hpp"
+#include "core/plugin_defaults.hpp"
+#include "core/plugin_selection.hpp"
+#include "optimization/optimize_job.hpp"
+#include "optimization/thesis_config.hpp"
+#include "run_command.hpp"
+
+using namespace skillforge;
+using namespace skillforge::kernel;
+
+class PluginDefaults : public ::testing::Test {
+ protected:
+  PluginRegistry registry{{std::filesystem::path(test::kPluginDir)}};
+  std::filesystem::path dir = test::testDir();
+  Settings thesisKeys(const std::string& text) {
+    return readThesisKeys(readConfigFile(test::writeConfig(dir, "c.cfg", text)), registry, OptimizeJob::schema());
+  }
+};
+
+TEST_F(PluginDefaults, AGroupWithoutANameSelectsTheKindsDefault) {
+  for (PluginKind kind : {PluginKind::Simulator, PluginKind::Executor, PluginKind::SearchMethod}) {
+    const SelectedPlugin selected = selectPlugin(registry, kind, Value::group());
+    EXPECT_STREQ(selected.plugin->info().name, defaultPluginName(kind)) << toString(kind);
+  }
+  EXPECT_EQ(defaultPluginName(PluginKind::Optimizer), nullptr);
+  EXPECT_THROW(selectPlugin(registry, PluginKind::Optimizer, Value::group()), InputError);
+}
+
+TEST_F(PluginDefaults, NumThreadChoosesTheExecutor) {
+  const Settings one = thesisKeys("numThread = 1;\n");
+  EXPECT_EQ(one.at("executor").text("name"), defaultPluginName(PluginKind::Executor));
+  EXPECT_EQ(one.at("executor").find("threads"), nullptr);
+  const Settings three = thesisKeys("numThread = 3;\n");
+  EXPECT_EQ(three.at("executor").text("name"), kThreadPoolExecutor);
+  EXPECT_EQ(three.at("executor").integer("threads"), 3);
+}
+
+TEST_F(PluginDefaults, ServerRestartTimeGoesOnlyToASimulatorThatTakesIt) {
+  const Settings server = thesisKeys("serverRestartTime = 60.0;\nsimulator = { name = \"simspark\"; };\n");
+  ASSERT_NE(server.at("simulator").find("serverRestartTime"), nullptr);
+  EXPECT_DOUBLE_EQ(server.at("simulator").real("serverRestartTime"), 60.0);
+  for (const char* simulator : {"simulator = { name = \"simbody\"; };\n", "simulator = { mode = \"fast\"; };\n"}) {
+    const Settings embedded = thesisKeys(std::string("serverRestartTime = 60.0;\n") + simulator);
+    EXPECT_EQ(embedded.at("simulator").find("serverRestartTime"), nullptr) << simulator;
+    EXPECT_EQ(embedded.find("serverRestartTime"), nullptr) << simulator;
+  }
+}
