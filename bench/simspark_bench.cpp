@@ -22,8 +22,8 @@
 #include <CLI/CLI.hpp>
 
 #include "agent_messages.hpp"
-#include "monitor_commands.hpp"
 #include "core/plugin_objects.hpp"
+#include "monitor_commands.hpp"
 #include "optimization/run_job.hpp"
 #include "server_installation.hpp"
 #include "server_process.hpp"

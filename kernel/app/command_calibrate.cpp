@@ -5,10 +5,10 @@
 #include <iomanip>
 #include <iostream>
 
-#include "tools/calibration.hpp"
 #include "commands.hpp"
 #include "experiment_options.hpp"
 #include "skillforge/error.hpp"
+#include "tools/calibration.hpp"
 
 namespace skillforge::cli {
 

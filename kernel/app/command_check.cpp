@@ -5,11 +5,11 @@
 
 #include "commands.hpp"
 #include "core/config_file.hpp"
+#include "experiment_options.hpp"
 #include "optimization/optimize_job.hpp"
+#include "optimization/run_job.hpp"
 #include "planning/plan_execution.hpp"
 #include "planning/plan_job.hpp"
-#include "optimization/run_job.hpp"
-#include "experiment_options.hpp"
 
 namespace skillforge::cli {
 

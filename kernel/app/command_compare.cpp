@@ -8,10 +8,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "experiment/trace_writer.hpp"
+#include "experiment_options.hpp"
 #include "report/path_overlay.hpp"
 #include "tools/simulator_comparison.hpp"
-#include "experiment_options.hpp"
-#include "experiment/trace_writer.hpp"
 
 namespace skillforge::cli {
 namespace {

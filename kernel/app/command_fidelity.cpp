@@ -7,11 +7,11 @@
 
 #include "commands.hpp"
 #include "core/config_file.hpp"
-#include "tools/fidelity.hpp"
 #include "core/plugin_objects.hpp"
 #include "core/plugin_selection.hpp"
-#include "tools/recording_fidelity.hpp"
 #include "experiment_options.hpp"
+#include "tools/fidelity.hpp"
+#include "tools/recording_fidelity.hpp"
 
 namespace skillforge::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include "commands.hpp"
-#include "optimization/optimize_job.hpp"
 #include "experiment_options.hpp"
+#include "optimization/optimize_job.hpp"
 
 namespace skillforge::cli {
 namespace {

@@ -9,12 +9,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "experiment_options.hpp"
 #include "planning/plan_execution.hpp"
 #include "planning/plan_job.hpp"
-#include "report/replay_recorder.hpp"
 #include "planning/plan_replay.hpp"
 #include "planning/plan_svg.hpp"
-#include "experiment_options.hpp"
+#include "report/replay_recorder.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::cli {

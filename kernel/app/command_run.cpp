@@ -6,12 +6,12 @@
 
 #include "commands.hpp"
 #include "experiment/experiment_json.hpp"
-#include "optimization/run_job.hpp"
 #include "experiment/run_summary.hpp"
-#include "report/replay_recorder.hpp"
 #include "experiment/trace_writer.hpp"
-#include "report/trajectory_plot.hpp"
 #include "experiment_options.hpp"
+#include "optimization/run_job.hpp"
+#include "report/replay_recorder.hpp"
+#include "report/trajectory_plot.hpp"
 
 namespace skillforge::cli {
 namespace {

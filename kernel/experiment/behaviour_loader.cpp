@@ -1,7 +1,7 @@
 #include "experiment/behaviour_loader.hpp"
 
-#include "experiment/behaviour_file.hpp"
 #include "core/plugin_objects.hpp"
+#include "experiment/behaviour_file.hpp"
 
 namespace skillforge::kernel {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "experiment/joint_controller.hpp"
 #include "skillforge/objective.hpp"
 #include "skillforge/settings.hpp"
 #include "skillforge/simulator.hpp"
 #include "skillforge/skill.hpp"
-#include "experiment/joint_controller.hpp"
 
 namespace skillforge::kernel {
 

@@ -3,9 +3,9 @@
 #include <iostream>
 #include <mutex>
 
-#include "experiment/behaviour_loader.hpp"
 #include "core/config_file.hpp"
 #include "core/plugin_objects.hpp"
+#include "experiment/behaviour_loader.hpp"
 
 namespace skillforge::kernel {
 

@@ -12,10 +12,10 @@
 #include <optional>
 #include <vector>
 
-#include "experiment/behaviour_loader.hpp"
-#include "experiment/experiment.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/plugin_selection.hpp"
+#include "experiment/behaviour_loader.hpp"
+#include "experiment/experiment.hpp"
 #include "skillforge/simulator.hpp"
 #include "skillforge/skill.hpp"
 

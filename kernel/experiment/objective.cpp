@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "core/config_file.hpp"
-#include "experiment/lua_objective.hpp"
 #include "core/nearest_name.hpp"
 #include "core/plugin_objects.hpp"
 #include "core/plugin_selection.hpp"
+#include "experiment/lua_objective.hpp"
 
 namespace skillforge::kernel {
 namespace {

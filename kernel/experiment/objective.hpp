@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "experiment/experiment.hpp"
 #include "core/plugin_registry.hpp"
+#include "experiment/experiment.hpp"
 #include "skillforge/settings.hpp"
 
 namespace skillforge::kernel {

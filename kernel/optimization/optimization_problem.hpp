@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimization/benchmark_problem.hpp"
 #include "experiment/experiment_setup.hpp"
 #include "experiment/objective.hpp"
+#include "optimization/benchmark_problem.hpp"
 #include "report/replay.hpp"
 #include "skillforge/executor.hpp"
 

@@ -1,5 +1,5 @@
-#include "optimization/optimize_job.hpp"
 #include "core/settings_json.hpp"
+#include "optimization/optimize_job.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -10,8 +10,8 @@
 #include "core/plugin_objects.hpp"
 #include "optimization/progress.hpp"
 #include "optimization/run_recorder.hpp"
-#include "report/run_report.hpp"
 #include "optimization/thesis_config.hpp"
+#include "report/run_report.hpp"
 #include "skillforge/random.hpp"
 
 namespace skillforge::kernel {

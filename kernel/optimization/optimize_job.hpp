@@ -12,9 +12,9 @@
 #include <ostream>
 #include <string>
 
-#include "optimization/optimization_problem.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/plugin_selection.hpp"
+#include "optimization/optimization_problem.hpp"
 #include "optimization/run_inputs.hpp"
 #include "optimization/run_recorder.hpp"
 #include "skillforge/executor.hpp"

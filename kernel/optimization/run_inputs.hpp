@@ -11,8 +11,8 @@
 #include <map>
 #include <string>
 
-#include "experiment/experiment_setup.hpp"
 #include "core/plugin_registry.hpp"
+#include "experiment/experiment_setup.hpp"
 #include "skillforge/settings.hpp"
 
 namespace skillforge::kernel {

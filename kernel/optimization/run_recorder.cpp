@@ -6,9 +6,9 @@
 #include <sstream>
 #include <system_error>
 
-#include "skillforge/error.hpp"
 #include "core/csv.hpp"
 #include "report/svg_chart.hpp"
+#include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;

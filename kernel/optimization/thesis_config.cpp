@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "experiment/behaviour_file.hpp"
 #include "core/config_file.hpp"
 #include "core/nearest_name.hpp"
 #include "core/plugin_defaults.hpp"
+#include "experiment/behaviour_file.hpp"
 
 namespace skillforge::kernel {
 namespace {

@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/planning_problem.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/plugin_selection.hpp"
+#include "planning/planning_problem.hpp"
 #include "skillforge/search.hpp"
 
 namespace skillforge::kernel {

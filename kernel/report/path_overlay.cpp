@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "skillforge/error.hpp"
 #include "report/svg_chart.hpp"
+#include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
 namespace {

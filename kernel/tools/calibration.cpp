@@ -4,11 +4,11 @@
 #include <iomanip>
 #include <sstream>
 
-#include "experiment/behaviour_loader.hpp"
 #include "core/config_file.hpp"
-#include "experiment/joint_controller.hpp"
 #include "core/plugin_objects.hpp"
 #include "core/plugin_selection.hpp"
+#include "experiment/behaviour_loader.hpp"
+#include "experiment/joint_controller.hpp"
 #include "skillforge/random.hpp"
 
 namespace skillforge::kernel {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "planning/planning_domain.hpp"
 #include "core/plugin_registry.hpp"
+#include "planning/planning_domain.hpp"
 
 namespace skillforge::kernel {
 

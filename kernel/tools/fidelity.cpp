@@ -6,8 +6,8 @@
 #include <map>
 
 #include "core/csv.hpp"
-#include "skillforge/error.hpp"
 #include "report/svg_chart.hpp"
+#include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;

@@ -1,12 +1,12 @@
-#include "tools/simulator_comparison.hpp"
 #include "core/settings_json.hpp"
+#include "tools/simulator_comparison.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include "core/config_file.hpp"
-#include "experiment/experiment_json.hpp"
 #include "core/plugin_selection.hpp"
+#include "experiment/experiment_json.hpp"
 
 namespace skillforge::kernel {
 namespace {

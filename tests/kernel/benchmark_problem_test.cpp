@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "optimization/benchmark_problem.hpp"
 #include "core/config_file.hpp"
+#include "optimization/benchmark_problem.hpp"
 
 using namespace skillforge;
 using namespace skillforge::kernel;

@@ -9,8 +9,8 @@
 
 #include "core/config_file.hpp"
 #include "core/plugin_objects.hpp"
-#include "core/plugin_selection.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/plugin_selection.hpp"
 #include "run_command.hpp"
 
 namespace skillforge::test {

@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 
 #include "core/config_file.hpp"
-#include "optimizer_fixture.hpp"
 #include "core/plugin_selection.hpp"
+#include "optimizer_fixture.hpp"
 
 namespace skillforge::test {
 namespace {

@@ -13,12 +13,12 @@
 
 #include "agent_messages.hpp"
 #include "capture_transcript.hpp"
+#include "cli_expect.hpp"
 #include "core/plugin_objects.hpp"
-#include "tcp_connection.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/plugin_selection.hpp"
-#include "cli_expect.hpp"
 #include "run_command.hpp"
+#include "tcp_connection.hpp"
 
 namespace skillforge::test {
 namespace {

@@ -1,10 +1,10 @@
 // The Simbody NAO against the official server's recordings (tests/data/simspark-captures, from
 // rcssserver3d 0.7.3): what already matches, asserted; the rest is in docs/fidelity.md.
 #include "core/config_file.hpp"
-#include "tools/fidelity.hpp"
 #include "core/plugin_objects.hpp"
 #include "core/plugin_selection.hpp"
 #include "simbody_fixture.hpp"
+#include "tools/fidelity.hpp"
 
 namespace skillforge::test {
 namespace {

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/plugin_registry.hpp"
-#include "tools/recording_fidelity.hpp"
 #include "run_command.hpp"
+#include "tools/recording_fidelity.hpp"
 
 namespace skillforge::test {
 namespace {

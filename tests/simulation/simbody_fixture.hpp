@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "experiment/experiment_setup.hpp"
-#include "run_command.hpp"
 #include "optimization/run_job.hpp"
+#include "run_command.hpp"
 
 namespace skillforge::test {
 
