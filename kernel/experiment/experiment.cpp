@@ -1,5 +1,6 @@
 #include "experiment/experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/config_file.hpp"
@@ -170,6 +171,8 @@ ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const Exper
     double heading = initial.torso_heading_deg;
     const auto track = [&](const GroundTruth& now) {
       data.fell = data.fell || now.fallen;
+      const double tilt = std::acos(std::clamp(now.torso_up.z, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+      if (std::isfinite(tilt)) data.max_tilt_deg = std::max(data.max_tilt_deg, tilt);
       data.agent_turn_deg += std::remainder(now.torso_heading_deg - heading, 360.0);
       heading = now.torso_heading_deg;
     };

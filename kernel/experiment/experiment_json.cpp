@@ -1,5 +1,7 @@
 #include "experiment/experiment_json.hpp"
 
+#include <cmath>
+
 #include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
@@ -20,6 +22,7 @@ nlohmann::ordered_json toJson(const ExperimentData& d) {
       {"agent_initial_orientation_deg", d.agent_initial_orientation_deg},
       {"agent_final_orientation_deg", d.agent_final_orientation_deg},
       {"agent_turn_deg", d.agent_turn_deg},
+      {"max_tilt_deg", d.max_tilt_deg},
       {"ball_initial_position_m", xyz(d.ball_initial_position_m)},
       {"ball_final_position_m", xyz(d.ball_final_position_m)},
       {"ball_displacement_m", xyz(d.ball_displacement_m)},
@@ -57,6 +60,8 @@ ExperimentData experimentFromJson(const nlohmann::json& j, const std::string& wh
   d.agent_initial_orientation_deg = number("agent_initial_orientation_deg");
   d.agent_final_orientation_deg = number("agent_final_orientation_deg");
   d.agent_turn_deg = number("agent_turn_deg");
+  // Recordings made before SDK 0.7 have no tilt: unknown, not upright.
+  d.max_tilt_deg = j.is_object() && j.contains("max_tilt_deg") ? number("max_tilt_deg") : std::nan("");
   d.ball_initial_position_m = vec("ball_initial_position_m");
   d.ball_final_position_m = vec("ball_final_position_m");
   d.ball_displacement_m = vec("ball_displacement_m");

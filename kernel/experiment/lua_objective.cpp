@@ -134,6 +134,7 @@ double LuaObjective::score(const ExperimentData& d) {
   setNumber(lua_, "agent_initial_orientation_deg", d.agent_initial_orientation_deg);
   setNumber(lua_, "agent_final_orientation_deg", d.agent_final_orientation_deg);
   setNumber(lua_, "agent_turn_deg", d.agent_turn_deg);
+  setNumber(lua_, "max_tilt_deg", d.max_tilt_deg);
   setXyz(lua_, "ball_initial_position_m", d.ball_initial_position_m);
   setXyz(lua_, "ball_final_position_m", d.ball_final_position_m);
   setXyz(lua_, "ball_displacement_m", d.ball_displacement_m);

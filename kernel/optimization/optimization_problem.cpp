@@ -44,6 +44,7 @@ std::vector<std::pair<std::string, double>> flatten(const ExperimentData& d) {
       {"agent_displacement_y_m", d.agent_displacement_m.y},
       {"agent_final_orientation_deg", d.agent_final_orientation_deg},
       {"agent_turn_deg", d.agent_turn_deg},
+      {"max_tilt_deg", d.max_tilt_deg},
       {"stabilization_time_s", d.stabilization_time_s},
       {"simulation_time_s", d.simulation_time_s},
   };

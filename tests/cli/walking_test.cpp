@@ -154,6 +154,25 @@ TEST(WalkObjective, ScoresForwardProgressPerSecondLessDrift) {
   EXPECT_GT(d["agent_displacement_x_m"].get<double>(), 0.1);
 }
 
+// tiltWeight: each degree the torso leaned beyond tiltFree costs, so a near fall scores lower.
+TEST(WalkObjective, ALeanBeyondTiltFreeCostsTiltWeightADegree) {
+  const auto dir = testDir();
+  const auto config = writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"forward\"; "
+                                                                 "tiltWeight = 0.01; tiltFree = 2.0; };"));
+  const auto r = runSkillforge("optimize " + config + " --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
+  const auto& d = summary["best"]["data"];
+  const double t = d["behaviour_duration_s"].get<double>();
+  const double tilt = d["max_tilt_deg"].get<double>();
+  ASSERT_EQ(d["fell"].get<double>(), 0.0);
+  EXPECT_GT(tilt, 2.0);   // a walk leans a little
+  EXPECT_LT(tilt, 30.0);  // and stands
+  EXPECT_NEAR(summary["best"]["fitness"].get<double>(),
+              (d["agent_displacement_x_m"].get<double>() - std::abs(d["agent_displacement_y_m"].get<double>()) -
+               0.005 * std::abs(d["agent_turn_deg"].get<double>())) / t - 0.01 * (tilt - 2.0), 1e-6);
+}
+
 TEST(WalkObjective, AnUnknownWantListsTheKnownOnes) {
   const auto dir = testDir();
   expectOneLineError(runSkillforge("check " + writeConfig(dir, "w.cfg", walkOptimization("objective = { name = \"walk\"; want = \"up\"; };"))),

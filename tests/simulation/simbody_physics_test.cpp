@@ -85,6 +85,7 @@ TEST(SimbodyPhysics, GyroStabilizationEndsWithinTwoSecondsOfTheBeam) {
   EXPECT_EQ(d.failure, "");
   EXPECT_TRUE(d.stabilized);
   EXPECT_LE(d.stabilization_time_s, 2.0);
+  EXPECT_LT(d.max_tilt_deg, 10.0);  // standing: nowhere near a fall
 }
 
 TEST(SimbodyPhysics, ABehaviourThatThrowsTheRobotOverIsDetectedAsFallen) {
@@ -101,6 +102,7 @@ TEST(SimbodyPhysics, ABehaviourThatThrowsTheRobotOverIsDetectedAsFallen) {
   EXPECT_EQ(d.failure, "");
   EXPECT_TRUE(d.fell);
   EXPECT_LT(d.agent_final_position_m.z, 0.25);
+  EXPECT_GT(d.max_tilt_deg, 30.0);  // standing stays under 10
 }
 
 // A simulator with the ball at `position`, moving at `velocity`, and the robot 5 m away.

@@ -2,6 +2,9 @@
 // in the wanted direction, minus its drift in the others. A fall scores -1, so any walk that
 // stays up beats any that falls (with endOnFall the experiment ends at the fall).
 //   objective = { name = "walk"; want = "forward"; };
+// With tiltWeight the torso's lean beyond tiltFree costs too: the optimizer then sees how near a
+// fall came in every experiment, not only the falls themselves.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -21,11 +24,18 @@ class WalkObjective final : public Objective {
         {"turnWeight", Value(0.005), "m/s that one deg/s of turn counts for: unwanted turn in a walk costs this, "
                                      "unwanted travel in a turn costs its inverse", 1e-6},
         {"fallScore", Value(-1.0), "the score of an experiment in which the agent fell"},
+        {"tiltWeight", Value(0.0), "score lost per degree the torso leaned beyond tiltFree: a fall is a rare event "
+                                   "that a few experiments miss, a near fall shows in every one", 0},
+        {"tiltFree", Value(15.0), "the lean (deg from upright) a walk may reach at no cost", 0, 90},
     };
   }
 
   explicit WalkObjective(const ObjectiveContext& c)
-      : want_(c.settings.text("want")), turn_weight_(c.settings.real("turnWeight")), fall_score_(c.settings.real("fallScore")) {
+      : want_(c.settings.text("want")),
+        turn_weight_(c.settings.real("turnWeight")),
+        fall_score_(c.settings.real("fallScore")),
+        tilt_weight_(c.settings.real("tiltWeight")),
+        tilt_free_(c.settings.real("tiltFree")) {
     if (want_ != "forward" && want_ != "backward" && want_ != "left" && want_ != "right" && want_ != "turnLeft" &&
         want_ != "turnRight")
       throw InputError(c.settings.at("want").where.describe() + ": want = \"" + want_ + "\" is none of " + kWants);
@@ -33,6 +43,11 @@ class WalkObjective final : public Objective {
 
   double score(const ExperimentOutcome& e) override {
     if (e.fell) return fall_score_;
+    return progress(e) - tilt_weight_ * std::max(0.0, e.max_tilt_deg - tilt_free_);
+  }
+
+ private:
+  double progress(const ExperimentOutcome& e) const {
     const double t = std::max(e.behaviour_duration_s, kAgentCycle_s);
     const double h = e.agent_initial_orientation_deg * kPi / 180;
     const Vec3& d = e.agent_displacement_m;
@@ -47,9 +62,8 @@ class WalkObjective final : public Objective {
     return (want_ == "turnLeft" ? turn : -turn) - travel;
   }
 
- private:
   std::string want_;
-  double turn_weight_, fall_score_;
+  double turn_weight_, fall_score_, tilt_weight_, tilt_free_;
 };
 
 }  // namespace

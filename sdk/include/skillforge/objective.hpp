@@ -19,6 +19,8 @@ struct ExperimentOutcome {
   Vec3 agent_initial_position_m, agent_final_position_m, agent_displacement_m;
   double agent_initial_orientation_deg = 0, agent_final_orientation_deg = 0;
   double agent_turn_deg = 0;         // the heading change summed cycle by cycle: not wrapped at +-180
+  double max_tilt_deg = 0;           // the torso's largest lean from upright from the start of the behaviour on: how
+                                     // near a fall came, where `fell` says only whether (GroundTruth::fallen)
   Vec3 ball_initial_position_m, ball_final_position_m, ball_displacement_m;
   double simulation_time_s = 0;      // simulated time of the whole experiment
 };
