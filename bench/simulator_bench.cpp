@@ -79,7 +79,7 @@ void experiment(benchmark::State& state, const std::string& simulator_settings, 
   const ParameterVector values = initialPoint(j.setup().behaviour().parameters());
   double simulated_s = 0;
   for (auto _ : state) {
-    const kernel::ExperimentData d = j.setup().run(*simulator, values, 1);
+    const skillforge::ExperimentOutcome d = j.setup().run(*simulator, values, 1);
     if (!d.failure.empty()) state.SkipWithError(d.failure.c_str());
     simulated_s += d.simulation_time_s;
   }

@@ -1,7 +1,6 @@
 find_package(Boost 1.74 REQUIRED)  # Boost.DLL is header-only
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBCONFIGXX REQUIRED IMPORTED_TARGET libconfig++)
-pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)  # the C++ build: errors unwind C++ frames
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -79,6 +79,8 @@ add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillfo
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads skillforge_executor_processes
                  skillforge_search_astar skillforge_search_greedy skillforge_search_arastar skillforge_objective_kick_to_point skillforge_objective_walk
+                 skillforge_objective_lua skillforge_objective_side_kick skillforge_objective_forward_kick
+                 skillforge_objective_distance_kick
                  skillforge_simulator_simspark fake_simspark_server
                  ${fixture_targets})
 if(TARGET skillforge_simulator_ode)

@@ -16,7 +16,7 @@
 namespace skillforge::cli {
 namespace {
 
-void printText(const kernel::ExperimentData& d, int k, std::ostream& out) {
+void printText(const skillforge::ExperimentOutcome& d, int k, std::ostream& out) {
   auto xyz = [](const Vec3& v) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
@@ -80,7 +80,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                        plotting ? plot.observer() : kernel::CycleObserver{},
                        replay ? replay->observer() : kernel::CycleObserver{}});
     const auto started = std::chrono::steady_clock::now();
-    const std::vector<kernel::ExperimentData> results = job.run(observer);
+    const std::vector<skillforge::ExperimentOutcome> results = job.run(observer);
     if (plotting) plot.write(args->plot);
     if (replay) replay->write(args->record);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

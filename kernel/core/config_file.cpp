@@ -223,10 +223,6 @@ Settings applySchema(const Settings& given, const SettingsSchema& schema, const 
   return out;
 }
 
-std::filesystem::path resolveConfigPath(const Value& value) {
-  std::filesystem::path path(value.asString());
-  if (path.is_absolute() || value.where.file.empty()) return path;
-  return std::filesystem::path(value.where.file).parent_path() / path;
-}
+std::filesystem::path resolveConfigPath(const Value& value) { return pathBesideConfig(value); }
 
 }  // namespace skillforge::kernel

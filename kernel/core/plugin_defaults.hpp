@@ -1,7 +1,9 @@
 // The one place the kernel names plugins: the plugin a config gets when its group names none,
-// and the executor the thesis's numThread asks for. Anything else about a plugin (its keys,
-// their defaults) is in the plugin's own schema.
+// the executor the thesis's numThread asks for, and the objectives of the thesis's keys.
+// Anything else about a plugin (its keys, their defaults) is in the plugin's own schema.
 #pragma once
+
+#include <string>
 
 #include "skillforge/plugin.hpp"
 
@@ -23,5 +25,19 @@ inline const char* defaultPluginName(PluginKind kind) {
 // its setting `threads`.
 inline constexpr const char* kThreadPoolExecutor = "threads";
 inline constexpr const char* kThreadPoolSizeKey = "threads";
+
+// The thesis's objectiveScript = "f.lua" (optimization/thesis_config.cpp): this objective, with
+// the file as its setting `script`.
+inline constexpr const char* kScriptObjective = "lua";
+inline constexpr const char* kScriptObjectiveKey = "script";
+
+// The objective plugin of one of the thesis's objective names (objective = "sideKick"), or
+// nullptr for any other name.
+inline const char* thesisObjectivePlugin(const std::string& thesis_name) {
+  if (thesis_name == "sideKick") return "side_kick";        // eq. 3.1
+  if (thesis_name == "forwardKick") return "forward_kick";  // eq. 3.3
+  if (thesis_name == "distanceKick") return "distance_kick";  // eq. 3.4, with objectiveTarget as its `target`
+  return nullptr;
+}
 
 }  // namespace skillforge::kernel

@@ -1,5 +1,5 @@
 # The thesis's experiment protocol and what it runs: behaviour files, the joint controller, the
-# sequence skill, objectives (Lua and the thesis's), traces.
+# sequence skill, the objective a config selects (a plugin), traces.
 skillforge_kernel_layer(experiment
   behaviour_file.cpp
   behaviour_loader.cpp
@@ -7,11 +7,10 @@ skillforge_kernel_layer(experiment
   experiment_json.cpp
   experiment_setup.cpp
   joint_controller.cpp
-  lua_objective.cpp
   objective.cpp
   run_summary.cpp
   sequence_skill.cpp
   trace_writer.cpp)
 target_link_libraries(skillforge_experiment
   PUBLIC skillforge_core
-  PRIVATE PkgConfig::LUA tinyxml2::tinyxml2)
+  PRIVATE tinyxml2::tinyxml2)

@@ -116,10 +116,10 @@ ExperimentProtocol ExperimentProtocol::fromSettings(const Settings& s) {
   return p;
 }
 
-ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
-                             const ExperimentProtocol& protocol, std::uint64_t seed, const CycleObserver& observer) {
+ExperimentOutcome runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
+                                const ExperimentProtocol& protocol, std::uint64_t seed, const CycleObserver& observer) {
   ObservedSimulator sim(simulator, observer);
-  ExperimentData data;
+  ExperimentOutcome data;
   JointController controller(protocol.controller);
   const double h = sim.cycle_s();
   double start_time = 0;

@@ -38,14 +38,6 @@ struct ExperimentProtocol {
   static ExperimentProtocol fromSettings(const Settings& checked);
 };
 
-// What an experiment measured. Positions are the torso's centre and the ball's centre, in field
-// coordinates (m); displacements are final - initial.
-// What one experiment measured (the SDK's ExperimentOutcome, which objective plugins score), and
-// why it failed, if it did.
-struct ExperimentData : ExperimentOutcome {
-  std::string failure;  // empty: the experiment ran to its end
-};
-
 // Called after every simulated cycle, with the simulator (for what else it can tell, such as its
 // bodies' poses), what the agent perceived, the ground truth and the command of the cycle.
 using CycleObserver =
@@ -68,11 +60,13 @@ struct ExperimentLeadUp {
                                 // pause: what the behaviour takes over from (walks, as a plan chains them)
 };
 
-// Runs one experiment. `seed` seeds the simulator's noise. What is measured starts with the
-// behaviour; a fall during the lead-in counts as a fall. A simulation error ends the experiment
-// with `failure` set; it does not throw.
-ExperimentData runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
-                             const ExperimentProtocol& protocol, std::uint64_t seed,
-                             const CycleObserver& observer = {});
+// Runs one experiment and returns what it measured (the SDK's ExperimentOutcome, the one type
+// objectives score, --json prints and log.csv holds). Positions are the torso's centre and the
+// ball's centre, in field coordinates (m); displacements are final - initial. `seed` seeds the
+// simulator's noise. What is measured starts with the behaviour; a fall during the lead-in
+// counts as a fall. A simulation error ends the experiment with `failure` set; it does not throw.
+ExperimentOutcome runExperiment(Simulator& simulator, Skill& behaviour, const ExperimentLeadUp& lead_up,
+                                const ExperimentProtocol& protocol, std::uint64_t seed,
+                                const CycleObserver& observer = {});
 
 }  // namespace skillforge::kernel

@@ -9,7 +9,7 @@ namespace {
 nlohmann::ordered_json xyz(const Vec3& v) { return {{"x", v.x}, {"y", v.y}, {"z", v.z}}; }
 }  // namespace
 
-nlohmann::ordered_json toJson(const ExperimentData& d) {
+nlohmann::ordered_json toJson(const ExperimentOutcome& d) {
   nlohmann::ordered_json out = {
       {"failure", d.failure.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(d.failure)},
       {"behaviour_duration_s", d.behaviour_duration_s},
@@ -31,7 +31,7 @@ nlohmann::ordered_json toJson(const ExperimentData& d) {
   return out;
 }
 
-ExperimentData experimentFromJson(const nlohmann::json& j, const std::string& where) {
+ExperimentOutcome experimentFromJson(const nlohmann::json& j, const std::string& where) {
   const auto field = [&](const char* name) -> const nlohmann::json& {
     if (!j.is_object() || !j.contains(name)) throw InputError(where + ": no '" + name + "' in the experiment's data");
     return j.at(name);
@@ -48,7 +48,7 @@ ExperimentData experimentFromJson(const nlohmann::json& j, const std::string& wh
         throw InputError(where + ": '" + std::string(name) + "' must be {x, y, z}");
     return Vec3{v.at("x").get<double>(), v.at("y").get<double>(), v.at("z").get<double>()};
   };
-  ExperimentData d;
+  ExperimentOutcome d;
   if (const nlohmann::json& f = field("failure"); f.is_string()) d.failure = f.get<std::string>();
   d.behaviour_duration_s = number("behaviour_duration_s");
   d.fell = field("fell").is_boolean() && field("fell").get<bool>();

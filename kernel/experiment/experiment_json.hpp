@@ -7,9 +7,9 @@
 
 namespace skillforge::kernel {
 
-nlohmann::ordered_json toJson(const ExperimentData& data);
+nlohmann::ordered_json toJson(const ExperimentOutcome& data);
 // The inverse, for data `skillforge run --json` wrote. Throws InputError naming `where` and the
 // field for what is missing or of the wrong type.
-ExperimentData experimentFromJson(const nlohmann::json& json, const std::string& where);
+ExperimentOutcome experimentFromJson(const nlohmann::json& json, const std::string& where);
 
 }  // namespace skillforge::kernel

@@ -52,8 +52,8 @@ std::unique_ptr<Simulator> ExperimentSetup::makeSimulator(std::uint64_t seed) co
   return kernel::makeSimulator(*simulator_.plugin, SimulatorContext{simulator_.settings, seed, diagnostics_dir_.string()});
 }
 
-ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
-                                    const CycleObserver& observer, std::uint64_t experiment) const {
+ExperimentOutcome ExperimentSetup::run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
+                                       const CycleObserver& observer, std::uint64_t experiment) const {
   // A simulator whose server crashed or hung mid-experiment restarts it and says so: run the
   // experiment again from the start, same seed, fresh behaviours, so nothing of it is lost.
   constexpr int kAttempts = 3;
@@ -78,7 +78,7 @@ ExperimentData ExperimentSetup::run(Simulator& simulator, const ParameterVector&
                   << (attempt < kAttempts ? "; the experiment runs again\n" : "; giving up on this experiment\n");
       }
       if (attempt == kAttempts) {
-        ExperimentData failed;
+        ExperimentOutcome failed;
         failed.failure = std::string(e.what()) + " (gave up after " + std::to_string(kAttempts) + " attempts)";
         return failed;
       }

@@ -51,8 +51,8 @@ class ExperimentSetup {
 
   // Runs one experiment of the behaviour with these parameter values on `simulator`;
   // `experiment` (its number in a run or an evaluation) picks its lead-in.
-  ExperimentData run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
-                     const CycleObserver& observer = {}, std::uint64_t experiment = 0) const;
+  ExperimentOutcome run(Simulator& simulator, const ParameterVector& values, std::uint64_t seed,
+                        const CycleObserver& observer = {}, std::uint64_t experiment = 0) const;
 
  private:
   SelectedPlugin simulator_, skill_;

@@ -7,11 +7,11 @@
 
 namespace skillforge::kernel {
 
-RunSummary summarize(const std::vector<ExperimentData>& experiments) {
+RunSummary summarize(const std::vector<ExperimentOutcome>& experiments) {
   RunSummary s;
   s.experiments = static_cast<int>(experiments.size());
   int n = 0;
-  for (const ExperimentData& d : experiments) {
+  for (const ExperimentOutcome& d : experiments) {
     if (!d.failure.empty()) {
       ++s.failed;
       continue;

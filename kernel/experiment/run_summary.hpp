@@ -16,7 +16,7 @@ struct RunSummary {
   double agent_dx_mean_m = 0, agent_dy_mean_m = 0, agent_turn_mean_deg = 0, behaviour_duration_mean_s = 0;
 };
 
-RunSummary summarize(const std::vector<ExperimentData>& experiments);
+RunSummary summarize(const std::vector<ExperimentOutcome>& experiments);
 
 // Two lines: the ball, and the agent.
 std::string describe(const RunSummary& s);

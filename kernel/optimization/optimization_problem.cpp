@@ -33,7 +33,7 @@ std::uint64_t itemSeed(std::uint64_t run_seed, std::uint64_t item) {
   return splitMix64(run_seed ^ (kSplitMix64Increment * (item + 1)));
 }
 
-std::vector<std::pair<std::string, double>> flatten(const ExperimentData& d) {
+std::vector<std::pair<std::string, double>> flatten(const ExperimentOutcome& d) {
   return {
       {"behaviour_duration_s", d.behaviour_duration_s},
       {"fell", d.fell ? 1.0 : 0.0},
@@ -56,7 +56,7 @@ class BehaviourWorker final : public Worker {
       : setup_(setup), simulator_(setup.makeSimulator(noise_seed)), objective_(std::move(objective)),
         noise_seed_(noise_seed) {}
   Evaluation evaluate(const ParameterVector& x, std::uint64_t id) override {
-    const ExperimentData data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
+    const ExperimentOutcome data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
     Evaluation e;
     e.data = flatten(data);
     if (!data.failure.empty()) {

@@ -55,11 +55,9 @@ SettingsSchema OptimizeJob::schema() {
       requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings } or \"name\""),
       {"executor", Value::group(), pluginGroupHelp(PluginKind::Executor, "how batches are evaluated")},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
-      {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
       {"objective", Value::group(),
-       "instead of a script: a built-in objective (sideKick, forwardKick, distanceKick), an objective plugin's "
-       "name, or { name = \"...\"; its settings }"},
-      {"objectiveTarget", Value(0.0), "distanceKick: the distance to kick to, m"},
+       "a behaviour's fitness: an objective plugin's name (\"side_kick\"), or { name = \"...\"; its settings } "
+       "(a Lua script: { name = \"lua\"; script = \"file.lua\"; }; the thesis's objectiveScript works too)"},
       {"validation", Value(0), "after the run, score the start and the best again on this many fresh "
                                "experiments: the best of a noisy run is optimistic (0: off)", 0, 100000},
   };

@@ -39,10 +39,10 @@ RunJob::RunJob(const std::filesystem::path& config_file, PluginRegistry& registr
   setup_ = std::make_unique<ExperimentSetup>(config, registry, overrides);
 }
 
-std::vector<ExperimentData> RunJob::run(const CycleObserver& observer) const {
+std::vector<ExperimentOutcome> RunJob::run(const CycleObserver& observer) const {
   const std::unique_ptr<Simulator> simulator = setup_->makeSimulator(seed_);
   const ParameterVector values = initialPoint(setup_->behaviour().parameters());
-  std::vector<ExperimentData> out;
+  std::vector<ExperimentOutcome> out;
   for (int k = 0; k < setup_->experimentsPerEvaluation(); ++k)
     out.push_back(setup_->run(*simulator, values, experimentSeed(seed_, static_cast<std::uint64_t>(k)), observer,
                               static_cast<std::uint64_t>(k)));

@@ -25,7 +25,7 @@ class RunJob {
   std::uint64_t seed() const { return seed_; }
 
   // The experiments, in order; a failed one has its `failure` set.
-  std::vector<ExperimentData> run(const CycleObserver& observer = {}) const;
+  std::vector<ExperimentOutcome> run(const CycleObserver& observer = {}) const;
 
   // Experiment k's noise seed: what makes every experiment repeatable on its own.
   static std::uint64_t experimentSeed(std::uint64_t run_seed, std::uint64_t k);

@@ -57,15 +57,52 @@ bool inSchema(const SettingsSchema& schema, const std::string& key) {
   return std::any_of(schema.begin(), schema.end(), [&](const SettingSpec& s) { return s.key == key; });
 }
 
-// Whether the simulator the config's `simulator` group selects takes `key`. An unknown name
-// answers no: selecting the simulator then says what is wrong with it.
-bool simulatorTakes(PluginRegistry& registry, const Value& simulator, const std::string& key) {
-  const Value* given = simulator.find("name");
+// Whether the plugin of `kind` that `group` selects takes `key`. An unknown name (or none, for a
+// kind without a default) answers no: selecting the plugin then says what is wrong with it.
+bool pluginTakes(PluginRegistry& registry, PluginKind kind, const Value& group, const std::string& key) {
+  const Value* given = group.find("name");
   if (given && !given->is(Value::Type::String)) return false;
-  const Value name = given ? *given : Value(defaultPluginName(PluginKind::Simulator));
-  const std::vector<std::string> known = registry.namesOf(PluginKind::Simulator);
+  if (!given && !defaultPluginName(kind)) return false;
+  const Value name = given ? *given : Value(defaultPluginName(kind));
+  const std::vector<std::string> known = registry.namesOf(kind);
   if (std::find(known.begin(), known.end(), name.asString()) == known.end()) return false;
-  return inSchema(*registry.get(PluginKind::Simulator, name).info().schema, key);
+  return inSchema(*registry.get(kind, name).info().schema, key);
+}
+
+// The thesis's objectives: objectiveScript = "f.lua" -> objective = { name = "lua"; script = "f.lua"; };
+// objective = "sideKick" -> { name = "side_kick"; }; objectiveTarget -> the objective's `target`,
+// when its plugin takes one (ignored otherwise, as the thesis did).
+void readThesisObjective(Settings& config, PluginRegistry& registry) {
+  std::optional<Value> script = take(config, "objectiveScript");
+  if (script && !script->asString().empty()) {
+    if (const Value* objective = config.find("objective"))
+      throw InputError(objective->where.describe() + ": give 'objective' or 'objectiveScript' (at " +
+                       script->where.describe() + "), not both");
+    Value objective = Value::group();
+    objective.where = script->where;
+    objective.path = "objective";
+    Value name(kScriptObjective);
+    name.where = script->where;
+    name.path = "objective.name";
+    objective.set("name", name);
+    script->path = std::string("objective.") + kScriptObjectiveKey;
+    objective.set(kScriptObjectiveKey, std::move(*script));
+    config.set("objective", std::move(objective));
+  }
+  if (!config.find("objective")) return;
+  Value& objective = groupOf(config, "objective");  // "side_kick" becomes { name = "side_kick"; }
+  for (auto& [key, name] : objective.members())
+    if (key == "name" && name.is(Value::Type::String))
+      if (const char* plugin = thesisObjectivePlugin(name.asString())) {
+        Value renamed(plugin);
+        renamed.where = name.where;
+        renamed.path = name.path;
+        name = std::move(renamed);
+      }
+  if (config.find("objectiveTarget") && pluginTakes(registry, PluginKind::Objective, objective, "target"))
+    moveInto(config, "objectiveTarget", "objective", "target");
+  else
+    take(config, "objectiveTarget");
 }
 
 }  // namespace
@@ -102,7 +139,7 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
   if (std::optional<Value> restart = take(config, "serverRestartTime")) {
     const Value* simulator = config.find("simulator");
     if (simulator && simulator->is(Value::Type::Group) && !simulator->find("serverRestartTime") &&
-        simulatorTakes(registry, *simulator, "serverRestartTime")) {
+        pluginTakes(registry, PluginKind::Simulator, *simulator, "serverRestartTime")) {
       restart->path = "simulator.serverRestartTime";
       groupOf(config, "simulator").set("serverRestartTime", *restart);
     }
@@ -112,7 +149,7 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
     throw InputError(algorithm->where.describe() + ": 'algorithm' names an optimizer plugin: algorithm = \"cmaes\"; or "
                      "algorithm = { name = \"cmaes\"; <its settings> }; (skillforge plugins lists them)");
   if (config.find("algorithm")) groupOf(config, "algorithm");  // a string name becomes a group
-  if (config.find("objective")) groupOf(config, "objective");  // "sideKick" becomes { name = "sideKick"; }
+  readThesisObjective(config, registry);
 
   // The rest: a key the algorithm or the skill model takes goes to it.
   SettingsSchema algorithm_schema, skill_schema;

@@ -5,6 +5,9 @@
 //   nMax                            -> budget = { iterations }
 //   numThread                       -> executor = { name = "threads"; threads } (1: the default executor)
 //   algorithm = "hcr" (a string)    -> algorithm = { name = "hcr" }
+//   objectiveScript = "f.lua"       -> objective = { name = "lua"; script = "f.lua" }
+//   objective = "sideKick" (forwardKick, distanceKick) -> objective = { name = "side_kick" } (...)
+//   objectiveTarget                 -> objective = { target }, when its plugin takes one
 //   minChange, maxChange, minChangeDelta, maxChangeDelta, and any key the algorithm's plugin
 //   takes (popSize, nElite, pMutate, pCrossover, temperature, cool, saRestart, listsize, ...)
 //                                   -> algorithm = { ... }

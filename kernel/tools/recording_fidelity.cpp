@@ -16,7 +16,7 @@ RecordingKind kindOf(const std::string& name) {
   return RecordingKind::Probe;
 }
 
-double ballDistance(const ExperimentData& d) { return std::hypot(d.ball_displacement_m.x, d.ball_displacement_m.y); }
+double ballDistance(const ExperimentOutcome& d) { return std::hypot(d.ball_displacement_m.x, d.ball_displacement_m.y); }
 
 std::string number(double v, int precision = 3) {
   std::ostringstream out;

@@ -25,7 +25,7 @@ enum class RecordingKind { Probe, Kick, Walk, BallRoll };
 struct RecordingFidelity {
   std::string name, set;
   RecordingKind kind = RecordingKind::Probe;
-  ExperimentData server, simulated;
+  ExperimentOutcome server, simulated;
   Differences difference;           // the simulated run against the server's, cycle by cycle
   double displacement_error_m = 0;  // |simulated - server| agent displacement in x, y
   std::vector<std::string> misses;  // the bounds above it misses; empty: it holds

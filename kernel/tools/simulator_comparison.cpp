@@ -78,7 +78,7 @@ nlohmann::ordered_json toJson(const SideNumbers& n) {
           {"behaviour_duration_s", n.behaviour_duration_s}};
 }
 
-nlohmann::ordered_json toJson(const ExperimentData& data, std::size_t cycles) {
+nlohmann::ordered_json toJson(const ExperimentOutcome& data, std::size_t cycles) {
   nlohmann::ordered_json out = kernel::toJson(data);
   const SideNumbers n = SideNumbers::of(data);
   out["ball_distance_m"] = n.ball_distance_m;
@@ -112,7 +112,7 @@ ComparedSimulator describe(const ExperimentSetup& setup, const std::string& file
 
 }  // namespace
 
-SideNumbers SideNumbers::of(const ExperimentData& d) {
+SideNumbers SideNumbers::of(const ExperimentOutcome& d) {
   SideNumbers n;
   n.ball_distance_m = std::hypot(d.ball_displacement_m.x, d.ball_displacement_m.y);
   n.ball_direction_deg = n.ball_distance_m < kBallMoved_m ? kNaN

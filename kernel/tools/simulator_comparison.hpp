@@ -31,7 +31,7 @@ struct ComparedSimulator {
 
 // One side of one experiment, every cycle from its reset.
 struct ExperimentRecording {
-  ExperimentData data;
+  ExperimentOutcome data;
   std::vector<JointAngles> joint_angle_deg;
   std::vector<GroundTruth> truth;
 };
@@ -44,7 +44,7 @@ struct SideNumbers {
   double agent_dx_m = 0, agent_dy_m = 0;
   double agent_turn_deg = 0;
   double behaviour_duration_s = 0;
-  static SideNumbers of(const ExperimentData& data);
+  static SideNumbers of(const ExperimentOutcome& data);
 };
 
 // B against A: B - A where that means something, and the runs compared cycle by cycle.
@@ -76,7 +76,7 @@ ExperimentRecording recordExperiment(const ExperimentSetup& setup, Simulator& si
 struct ExperimentComparison {
   int index = 0;
   std::uint64_t seed = 0;
-  ExperimentData a, b;
+  ExperimentOutcome a, b;
   std::size_t cycles_a = 0, cycles_b = 0;
   Differences difference;
   bool failed() const { return !a.failure.empty() || !b.failure.empty(); }

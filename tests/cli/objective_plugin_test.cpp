@@ -48,11 +48,12 @@ TEST(ObjectivePlugin, ANameAloneTakesTheDefaults) {
 TEST(ObjectivePlugin, BadNamesAndSettingsAreOneLineErrors) {
   const auto dir = testDir();
   expectOneLineError(runSkillforge("check " + writeConfig(dir, "a.cfg", sideKick("objective = \"kick_to_pont\";"))), 2,
-                     {"a.cfg:5", "unknown objective 'kick_to_pont'", "built in: sideKick", "plugins: kick_to_point"});
+                     {"a.cfg:5", "unknown objective 'kick_to_pont'", "did you mean 'kick_to_point'", "side_kick"});
   expectOneLineError(runSkillforge("check " + writeConfig(dir, "b.cfg", sideKick("objective = { name = \"kick_to_point\"; z = 1.0; };"))),
                      2, {"b.cfg:5", "'objective.z'", "kick_to_point"});
+  // The thesis's name is its plugin's, side_kick, which takes no settings.
   expectOneLineError(runSkillforge("check " + writeConfig(dir, "c.cfg", sideKick("objective = { name = \"sideKick\"; x = 1.0; };"))),
-                     2, {"c.cfg:5", "built-in objective 'sideKick' takes no settings"});
+                     2, {"c.cfg:5", "'objective.x'", "side_kick"});
 }
 
 TEST(ObjectivePlugin, ANonFiniteScoreStopsTheRunNamingThePluginAndKeepsTheLog) {

@@ -155,7 +155,8 @@ TEST(OptimizeBehaviour, ResumingWithAChangedInputIsRefusedNamingIt) {
   expectOneLineError(resume(""), 2, {"inputs.json", "numExp: 2 -> 5"});
   writeConfig(dir, "side.cfg", base + "numExp = 2;\n");
   std::ofstream(dir / "objective.lua", std::ios::app) << "-- another objective\n";
-  expectOneLineError(resume(""), 2, {"inputs.json", "objectiveScript: the file's content changed"});
+  // objectiveScript is read as the lua objective's script (the thesis's keys), and named so.
+  expectOneLineError(resume(""), 2, {"inputs.json", "objective.script: the file's content changed"});
   writeLua(dir, "function objective(exp)\n  return exp.ball_displacement_m.y\nend\n");
   std::ofstream(dir / "kick.xml", std::ios::app) << "<!-- edited -->\n";
   expectOneLineError(resume(""), 2, {"inputs.json", "behaviour.file: the file's content changed"});

@@ -1,6 +1,7 @@
 // The plugins a config gets without naming them, all from core/plugin_defaults.hpp, and the
 // thesis's keys that choose or reach a plugin: numThread picks the executor, serverRestartTime
-// goes to a simulator that takes it.
+// goes to a simulator that takes it, objectiveScript and the thesis's objective names become
+// objective plugins.
 #include <gtest/gtest.h>
 
 #include "core/config_file.hpp"
@@ -49,4 +50,23 @@ TEST_F(PluginDefaults, ServerRestartTimeGoesOnlyToASimulatorThatTakesIt) {
     EXPECT_EQ(embedded.at("simulator").find("serverRestartTime"), nullptr) << simulator;
     EXPECT_EQ(embedded.find("serverRestartTime"), nullptr) << simulator;
   }
+}
+
+TEST_F(PluginDefaults, TheThesisObjectiveKeysSelectObjectivePlugins) {
+  const Settings script = thesisKeys("objectiveScript = \"f.lua\";\n");
+  EXPECT_EQ(script.at("objective").text("name"), kScriptObjective);
+  EXPECT_EQ(script.at("objective").text(kScriptObjectiveKey), "f.lua");
+  EXPECT_EQ(script.at("objective").at(kScriptObjectiveKey).where.line, 1);  // messages name the thesis key's line
+  EXPECT_EQ(script.find("objectiveScript"), nullptr);
+
+  const Settings side = thesisKeys("objective = \"sideKick\";\nobjectiveTarget = 5.0;\n");
+  EXPECT_EQ(side.at("objective").text("name"), "side_kick");
+  EXPECT_EQ(side.at("objective").find("target"), nullptr);  // side_kick takes none: ignored, as the thesis did
+  EXPECT_EQ(side.find("objectiveTarget"), nullptr);
+
+  const Settings distance = thesisKeys("objective = \"distanceKick\";\nobjectiveTarget = 5.0;\n");
+  EXPECT_EQ(distance.at("objective").text("name"), "distance_kick");
+  EXPECT_DOUBLE_EQ(distance.at("objective").real("target"), 5.0);
+
+  EXPECT_THROW(thesisKeys("objectiveScript = \"f.lua\";\nobjective = \"side_kick\";\n"), InputError);
 }

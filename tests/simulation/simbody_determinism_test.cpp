@@ -9,7 +9,7 @@
 namespace skillforge::test {
 namespace {
 
-std::string dump(const std::vector<kernel::ExperimentData>& all) {
+std::string dump(const std::vector<skillforge::ExperimentOutcome>& all) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& d : all) out.push_back(kernel::toJson(d));
   return out.dump();  // full double precision: equal text means bit-identical numbers
@@ -31,12 +31,12 @@ TEST(SimbodyDeterminism, InstancesOnTwoThreadsMatchSerialRuns) {
   const kernel::ExperimentSetup& setup = e.load(kNoisyKick, 3);
   const ParameterVector values = initialPoint(setup.behaviour().parameters());
 
-  std::vector<kernel::ExperimentData> serial;
+  std::vector<skillforge::ExperimentOutcome> serial;
   {
     const auto sim = setup.makeSimulator(3);
     for (std::uint64_t k = 0; k < 4; ++k) serial.push_back(setup.run(*sim, values, 100 + k));
   }
-  std::vector<kernel::ExperimentData> threaded(4);
+  std::vector<skillforge::ExperimentOutcome> threaded(4);
   auto worker = [&](std::uint64_t first) {
     const auto sim = setup.makeSimulator(3);
     for (std::uint64_t k = first; k < 4; k += 2) threaded[k] = setup.run(*sim, values, 100 + k);

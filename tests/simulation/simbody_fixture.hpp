@@ -37,12 +37,12 @@ struct Experiments {
     job = std::make_unique<kernel::RunJob>(file, registry, seed);
     return job->setup();
   }
-  std::vector<kernel::ExperimentData> run(const std::string& config_text, std::uint64_t seed = 1,
-                                          const kernel::CycleObserver& observer = {}) {
+  std::vector<skillforge::ExperimentOutcome> run(const std::string& config_text, std::uint64_t seed = 1,
+                                                 const kernel::CycleObserver& observer = {}) {
     load(config_text, seed);
     return job->run(observer);
   }
-  kernel::ExperimentData runOne(const std::string& config_text) {
+  skillforge::ExperimentOutcome runOne(const std::string& config_text) {
     auto all = run(config_text);
     EXPECT_EQ(all.size(), 1u);
     return all.at(0);

@@ -48,9 +48,8 @@ constexpr std::size_t kLeftFoot = monitorIndexOf("lfoot"), kRightFoot = monitorI
 
 // A folder named in a config, relative to that config's folder.
 std::filesystem::path besideConfig(const Value& value) {
-  const std::filesystem::path given = value.asString();
-  if (given.empty() || given.is_absolute() || value.where.file.empty()) return given;
-  return std::filesystem::path(value.where.file).parent_path() / given;
+  if (value.asString().empty()) return {};
+  return pathBesideConfig(value);
 }
 
 // A server and the agent's session with it; no process when connected to someone else's.

@@ -1,9 +1,11 @@
-// A fitness function in C++, shipped as a plugin: `objective = "name";` or, with settings,
+// A fitness function, shipped as a plugin: `objective = "name";` or, with settings,
 // `objective = { name = "kick_to_point"; x = 4.0; };` in a behaviour optimization's config.
 // It scores one experiment (higher is better); the kernel averages the numExp experiments of a
 // candidate. The fields are the experiment protocol's data (thesis §3.3.3), with the names the
-// Lua objectives' `exp` table has.
+// Lua objectives' `exp` table has (`plugins/objectives/lua`).
 #pragma once
+
+#include <string>
 
 #include "skillforge/settings.hpp"
 #include "skillforge/version.hpp"
@@ -23,6 +25,9 @@ struct ExperimentOutcome {
                                      // near a fall came, where `fell` says only whether (GroundTruth::fallen)
   Vec3 ball_initial_position_m, ball_final_position_m, ball_displacement_m;
   double simulation_time_s = 0;      // simulated time of the whole experiment
+  std::string failure;               // why the experiment did not run to its end (a simulation error, a
+                                     // behaviour that never finished); empty when it did. An objective is
+                                     // only asked to score an experiment that ran to its end.
 };
 
 struct ObjectiveContext {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -147,6 +148,14 @@ inline SettingSpec listSetting(std::string key, Value::Type item_type, Value::It
   SettingSpec spec{std::move(key), Value(std::move(default_items)), std::move(description)};
   spec.item_type = item_type;
   return spec;
+}
+
+// A string setting that names a file or folder, as the user means it: relative to the config
+// file it was written in (to the working directory when it came from no file).
+inline std::filesystem::path pathBesideConfig(const Value& value) {
+  std::filesystem::path path(value.asString());
+  if (path.is_absolute() || value.where.file.empty()) return path;
+  return std::filesystem::path(value.where.file).parent_path() / path;
 }
 
 }  // namespace skillforge

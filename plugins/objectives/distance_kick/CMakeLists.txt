@@ -1,0 +1,1 @@
+skillforge_add_plugin(distance_kick KIND objective SOURCES distance_kick.cpp LIBRARIES skillforge_objectives_common)

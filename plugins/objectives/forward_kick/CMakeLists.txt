@@ -1,0 +1,1 @@
+skillforge_add_plugin(forward_kick KIND objective SOURCES forward_kick.cpp LIBRARIES skillforge_objectives_common)

@@ -1,0 +1,1 @@
+skillforge_add_plugin(side_kick KIND objective SOURCES side_kick.cpp LIBRARIES skillforge_objectives_common)
