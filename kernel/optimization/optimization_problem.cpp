@@ -59,6 +59,7 @@ class BehaviourWorker final : public Worker {
     const ExperimentOutcome data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
     Evaluation e;
     e.data = flatten(data);
+    e.simulated_time_s = data.simulation_time_s;
     if (!data.failure.empty()) {
       e.failure = data.failure;
       return e;
@@ -88,6 +89,7 @@ Evaluation combineRepetitions(const std::vector<Evaluation>& reps) {
   for (const Evaluation& e : reps) {
     if (!e.failure.empty() && out.failure.empty()) out.failure = e.failure;
     out.stop_run = out.stop_run || e.stop_run;
+    out.simulated_time_s += e.simulated_time_s;
     sum += e.fitness;
     sum_sq += e.fitness * e.fitness;
   }

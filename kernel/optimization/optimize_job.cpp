@@ -30,18 +30,6 @@ nlohmann::ordered_json pluginJson(const SelectedPlugin& selected) {
   return {{"name", info.name}, {"version", info.version}, {"settings", settingsJson(selected.settings)}};
 }
 
-double simulatedSeconds(const Evaluation& e) {
-  double total = 0;
-  bool per_experiment = false;
-  for (const auto& [name, value] : e.data)
-    if (name.rfind("exp", 0) == 0 && name.size() > 18 && name.compare(name.size() - 17, 17, "simulation_time_s") == 0)
-      total += value, per_experiment = true;
-  if (per_experiment) return total;
-  for (const auto& [name, value] : e.data)
-    if (name == "simulation_time_s") return value;
-  return 0;
-}
-
 }  // namespace
 
 SettingsSchema OptimizeJob::schema() {
@@ -294,7 +282,7 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
       std::vector<double> fitness;
       for (std::size_t i = 0; i < batch.size(); ++i) {
         recorder.record(first_id + i, iteration, batch[i], results[i], !replaying);
-        simulated_s += simulatedSeconds(results[i]);
+        simulated_s += results[i].simulated_time_s;
         fitness.push_back(results[i].failure.empty() ? results[i].fitness : -std::numeric_limits<double>::infinity());
       }
       for (const Evaluation& e : results)

@@ -38,6 +38,20 @@ nlohmann::ordered_json jsonNumber(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(exactNumber(v));
 }
 
+// A logged evaluation's simulated time, which the log holds as data: the sum of its experiments'
+// (exp<k>.simulation_time_s, the order they were added in) or, with one experiment, its own.
+double loggedSimulatedSeconds(const Evaluation& e) {
+  double total = 0;
+  bool per_experiment = false;
+  for (const auto& [name, value] : e.data)
+    if (name.rfind("exp", 0) == 0 && name.size() > 18 && name.compare(name.size() - 17, 17, "simulation_time_s") == 0)
+      total += value, per_experiment = true;
+  if (per_experiment) return total;
+  for (const auto& [name, value] : e.data)
+    if (name == "simulation_time_s") return value;
+  return 0;
+}
+
 }  // namespace
 
 RunRecorder::RunRecorder(fs::path run_dir, const SearchSpace& space) : dir_(std::move(run_dir)), space_(space) {
@@ -88,6 +102,7 @@ RunRecorder RunRecorder::resume(fs::path run_dir, const SearchSpace& space) {
       const std::string& text = fields[kFixedColumns + space.size() + k];
       if (!text.empty()) e.result.data.emplace_back(r.data_columns_[k], parseNumber(text, file, number));
     }
+    e.result.simulated_time_s = loggedSimulatedSeconds(e.result);
     e.line = line;
     r.journal_.push_back(std::move(e));
   }

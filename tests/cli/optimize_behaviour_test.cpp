@@ -206,6 +206,7 @@ TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
                            (executor == "threads" ? " threads = 2;" : executor == "processes" ? " processes = 2;" : ""));
   };
   std::string serial_log;
+  double serial_simulated_s = 0;
   for (const std::string executor : {"serial", "threads", "processes"}) {
     const auto r = runSkillforge("optimize '" + config(executor) + "' --out '" + (dir / executor).string() + "'");
     ASSERT_EQ(r.exit_code, 0) << executor << ": " << r.err;
@@ -220,8 +221,17 @@ TEST_P(DivergingSimulation, FailsTheEvaluationAndTheRunGoesOn) {
     EXPECT_GE(failed, 1) << executor << "\n" << log;
     EXPECT_GE(scored, 1) << executor << "\n" << log;
     EXPECT_NE(log.find("simulator 'diverging'"), std::string::npos) << log;  // the plugin is named
-    if (executor == "serial") serial_log = log;
-    else EXPECT_EQ(log, serial_log);
+    // The simulated time travels with each evaluation, from a child process too.
+    const double simulated_s =
+        nlohmann::json::parse(readFile(dir / executor / "summary.json"))["simulated_time_s"].get<double>();
+    EXPECT_GT(simulated_s, 0) << executor;
+    if (executor == "serial") {
+      serial_log = log;
+      serial_simulated_s = simulated_s;
+    } else {
+      EXPECT_EQ(log, serial_log);
+      EXPECT_EQ(simulated_s, serial_simulated_s) << executor;
+    }
   }
 }
 

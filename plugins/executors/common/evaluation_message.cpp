@@ -68,6 +68,7 @@ std::vector<char> packEvaluation(const Evaluation& e) {
   Writer w;
   w.put(e.fitness);
   w.put(static_cast<std::uint8_t>(e.stop_run));
+  w.put(e.simulated_time_s);
   w.put(e.failure);
   w.put(static_cast<std::uint64_t>(e.data.size()));
   for (const auto& [name, value] : e.data) {
@@ -82,6 +83,7 @@ Evaluation unpackEvaluation(const std::vector<char>& bytes) {
   Evaluation e;
   e.fitness = r.get<double>();
   e.stop_run = r.get<std::uint8_t>() != 0;
+  e.simulated_time_s = r.get<double>();
   e.failure = r.text();
   const auto n = static_cast<std::size_t>(r.get<std::uint64_t>());
   for (std::size_t i = 0; i < n; ++i) {

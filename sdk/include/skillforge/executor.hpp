@@ -20,6 +20,7 @@ struct Evaluation {
   double fitness = 0;
   std::string failure;  // empty: the experiment ran; otherwise why it failed (fitness ignored)
   bool stop_run = false;  // the failure is bad input (an objective script's error): log it, stop
+  double simulated_time_s = 0;  // the simulated time its experiments took (0: nothing simulated)
   std::vector<std::pair<std::string, double>> data;  // what the experiment measured, for logs
 };
 
