@@ -33,7 +33,7 @@ std::uint64_t itemSeed(std::uint64_t run_seed, std::uint64_t item) {
   return splitMix64(run_seed ^ (kSplitMix64Increment * (item + 1)));
 }
 
-std::vector<std::pair<std::string, double>> flatten(const ExperimentData& d) {
+std::vector<std::pair<std::string, double>> flatten(const ExperimentOutcome& d) {
   return {
       {"behaviour_duration_s", d.behaviour_duration_s},
       {"fell", d.fell ? 1.0 : 0.0},
@@ -56,9 +56,10 @@ class BehaviourWorker final : public Worker {
       : setup_(setup), simulator_(setup.makeSimulator(noise_seed)), objective_(std::move(objective)),
         noise_seed_(noise_seed) {}
   Evaluation evaluate(const ParameterVector& x, std::uint64_t id) override {
-    const ExperimentData data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
+    const ExperimentOutcome data = setup_.run(*simulator_, x, itemSeed(noise_seed_, id), {}, id);
     Evaluation e;
     e.data = flatten(data);
+    e.simulated_time_s = data.simulation_time_s;
     if (!data.failure.empty()) {
       e.failure = data.failure;
       return e;
@@ -88,6 +89,7 @@ Evaluation combineRepetitions(const std::vector<Evaluation>& reps) {
   for (const Evaluation& e : reps) {
     if (!e.failure.empty() && out.failure.empty()) out.failure = e.failure;
     out.stop_run = out.stop_run || e.stop_run;
+    out.simulated_time_s += e.simulated_time_s;
     sum += e.fitness;
     sum_sq += e.fitness * e.fitness;
   }

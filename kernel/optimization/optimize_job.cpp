@@ -30,18 +30,6 @@ nlohmann::ordered_json pluginJson(const SelectedPlugin& selected) {
   return {{"name", info.name}, {"version", info.version}, {"settings", settingsJson(selected.settings)}};
 }
 
-double simulatedSeconds(const Evaluation& e) {
-  double total = 0;
-  bool per_experiment = false;
-  for (const auto& [name, value] : e.data)
-    if (name.rfind("exp", 0) == 0 && name.size() > 18 && name.compare(name.size() - 17, 17, "simulation_time_s") == 0)
-      total += value, per_experiment = true;
-  if (per_experiment) return total;
-  for (const auto& [name, value] : e.data)
-    if (name == "simulation_time_s") return value;
-  return 0;
-}
-
 }  // namespace
 
 SettingsSchema OptimizeJob::schema() {
@@ -55,11 +43,9 @@ SettingsSchema OptimizeJob::schema() {
       requiredSetting("algorithm", Value::group(), "the optimizer: { name = \"...\"; its settings } or \"name\""),
       {"executor", Value::group(), pluginGroupHelp(PluginKind::Executor, "how batches are evaluated")},
       {"budget", Value::group(), "{ evaluations = N; iterations = M; } (0 = no limit)"},
-      {"objectiveScript", Value(""), "a Lua file defining objective(exp) (relative to this config)"},
       {"objective", Value::group(),
-       "instead of a script: a built-in objective (sideKick, forwardKick, distanceKick), an objective plugin's "
-       "name, or { name = \"...\"; its settings }"},
-      {"objectiveTarget", Value(0.0), "distanceKick: the distance to kick to, m"},
+       "a behaviour's fitness: an objective plugin's name (\"side_kick\"), or { name = \"...\"; its settings } "
+       "(a Lua script: { name = \"lua\"; script = \"file.lua\"; }; the thesis's objectiveScript works too)"},
       {"validation", Value(0), "after the run, score the start and the best again on this many fresh "
                                "experiments: the best of a noisy run is optimistic (0: off)", 0, 100000},
   };
@@ -296,7 +282,7 @@ OptimizeOutcome OptimizeJob::run(const fs::path& run_dir, std::ostream& log, con
       std::vector<double> fitness;
       for (std::size_t i = 0; i < batch.size(); ++i) {
         recorder.record(first_id + i, iteration, batch[i], results[i], !replaying);
-        simulated_s += simulatedSeconds(results[i]);
+        simulated_s += results[i].simulated_time_s;
         fitness.push_back(results[i].failure.empty() ? results[i].fitness : -std::numeric_limits<double>::infinity());
       }
       for (const Evaluation& e : results)
