@@ -1,5 +1,7 @@
-# Every plugin is a folder under its kind; each folder's CMakeLists.txt is one
-# skillforge_add_plugin() call, exactly as a third party writes it.
+# Every plugin is a folder under its kind; each folder's CMakeLists.txt is a
+# skillforge_add_plugin() call, as a third party writes it (gait and simbody also make a static
+# library of their internals, which the plugin and its tests link); the common folders are static
+# libraries that plugins share.
 add_subdirectory(optimizers/random)
 add_subdirectory(optimizers/hc)
 add_subdirectory(optimizers/hcr)

@@ -52,8 +52,6 @@ add_executable(skillforge_tests
   skills/slot_model_test.cpp
   skills/step_cpg_model_test.cpp
   skills/gait_kinematics_test.cpp
-  ${PROJECT_SOURCE_DIR}/plugins/skills/gait/gait_pattern.cpp
-  ${PROJECT_SOURCE_DIR}/plugins/skills/gait/leg_kinematics.cpp
   behaviours/shipped_behaviours_test.cpp
   optimizers/optimizer_test.cpp
   planning/planning_test.cpp
@@ -67,10 +65,9 @@ add_executable(skillforge_tests
   simspark/protocol_test.cpp
   simspark/simspark_backend_test.cpp
   simspark/real_server_test.cpp)
-target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated
-                           ${PROJECT_SOURCE_DIR}/plugins/skills/gait
-                           ${PROJECT_SOURCE_DIR}/plugins/simulators/simbody)
-target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol skillforge_simulators_common GTest::gtest_main)
+target_include_directories(skillforge_tests PRIVATE support cli skills simulation optimizers ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(skillforge_tests PRIVATE skillforge_kernel skillforge_simspark_protocol skillforge_simulators_common
+                      skillforge_gait_kinematics GTest::gtest_main)
 target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FILE:skillforge>"
                            SKILLFORGE_FAKE_SIMSPARK_SERVER="$<TARGET_FILE:fake_simspark_server>"
                            SKILLFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
