@@ -2,6 +2,20 @@
 # skillforge_add_plugin() call, as a third party writes it (gait and simbody also make a static
 # library of their internals, which the plugin and its tests link); the common folders are static
 # libraries that plugins share.
+
+# skillforge_add_plugin_library(NAME SOURCES <files...> [LIBRARIES <targets...>]): a static library
+# that plugins (and the tests of what it holds) link: position-independent, as a shared object
+# needs, hidden symbols, so a plugin still exports only its entry points, the project's warnings;
+# its folder is its include path, and it sees the SDK and LIBRARIES (both passed on to who links it).
+function(skillforge_add_plugin_library name)
+  cmake_parse_arguments(LIB "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_library(${name} STATIC ${LIB_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC SkillForge::sdk ${LIB_LIBRARIES})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_options(${name} PRIVATE ${SKILLFORGE_WARNINGS})
+endfunction()
 add_subdirectory(optimizers/random)
 add_subdirectory(optimizers/hc)
 add_subdirectory(optimizers/hcr)

@@ -3,13 +3,10 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 
 # The NAO as a Simbody system and its tree kinematics, a library of their own so that the tests of
 # the plugin's internals (tests/simbody_internal) link what the plugin runs.
-add_library(skillforge_simbody_model STATIC nao_system.cpp tree_kinematics.cpp)
-target_include_directories(skillforge_simbody_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})
-target_link_libraries(skillforge_simbody_model PUBLIC SkillForge::sdk skillforge_simulators_common ${Simbody_LIBRARIES} Eigen3::Eigen)
+skillforge_add_plugin_library(skillforge_simbody_model SOURCES nao_system.cpp tree_kinematics.cpp
+                              LIBRARIES skillforge_simulators_common ${Simbody_LIBRARIES} Eigen3::Eigen)
+target_include_directories(skillforge_simbody_model PUBLIC ${Simbody_INCLUDE_DIR})
 target_compile_definitions(skillforge_simbody_model PUBLIC EIGEN_NO_DEBUG)
-set_target_properties(skillforge_simbody_model PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(skillforge_simbody_model PRIVATE ${SKILLFORGE_WARNINGS})
 skillforge_add_plugin(simbody KIND simulator
   SOURCES simbody_simulator.cpp contact_detection.cpp velocity_stepper.cpp compliant_contact.cpp foot_pressure.cpp
   LIBRARIES skillforge_simbody_model)

@@ -2,14 +2,11 @@
 # effectors, monitor commands and state, tested on the official server's captures; and running a
 # server of one's own: finding its installation, its settings, its process, an agent's session)
 # and the simulator plugin that drives a server with it (docs/simspark.md).
-add_library(skillforge_simspark_protocol STATIC sexp.cpp framing.cpp agent_messages.cpp monitor_commands.cpp
-            monitor_state.cpp tcp_connection.cpp server_installation.cpp server_process.cpp server_launcher.cpp
-            server_session.cpp)
-target_include_directories(skillforge_simspark_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(skillforge_simspark_protocol PUBLIC SkillForge::sdk skillforge_simulators_common Threads::Threads)
-set_target_properties(skillforge_simspark_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(skillforge_simspark_protocol PRIVATE ${SKILLFORGE_WARNINGS})
+skillforge_add_plugin_library(skillforge_simspark_protocol
+  SOURCES sexp.cpp framing.cpp agent_messages.cpp monitor_commands.cpp monitor_state.cpp tcp_connection.cpp
+          server_installation.cpp server_process.cpp server_launcher.cpp server_session.cpp
+  LIBRARIES skillforge_simulators_common Threads::Threads)
 
 skillforge_add_plugin(simspark KIND simulator SOURCES simspark_simulator.cpp
                       LIBRARIES skillforge_simspark_protocol skillforge_simulators_common)
