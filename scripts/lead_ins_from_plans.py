@@ -53,9 +53,8 @@ def main():
     by_frequency = sorted(seen, key=lambda c: (-seen[c], c))
     chosen += [c for c in by_frequency if c not in chosen][:args.count - len(chosen)]
 
-    falls = sum(1 for _ in before_fall)
     print(f"# Lead-ins of {args.action} drawn from {len(args.runs)} executed plans by scripts/lead_ins_from_plans.py,")
-    print(f"# up to {args.depth} behaviours each: the {min(falls, args.count)} contexts that preceded a fall in {args.action}, then the")
+    print(f"# up to {args.depth} behaviours each: the {min(len(before_fall), args.count)} contexts that preceded a fall in {args.action}, then the")
     print(f"# others by how often they came ({sum(seen.values())} executions of {args.action}); included in the experiment group.")
     if args.about:
         print(f"# The runs: {args.about}.")
