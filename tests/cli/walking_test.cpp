@@ -71,7 +71,7 @@ TEST(Walking, SideWalkLeftGoesLeft) {
 // The walks tuned for the server (they hold there: tests/simspark) still walk on Simbody: none
 // falls in its 20 cycles, and each goes its way.
 TEST(Walking, TheServersWalksWalkOnSimbodyToo) {
-  for (const std::string action : {"FrontS", "Front", "FrontF", "Back", "SideWalkLeft", "SideWalkRight", "RotLeft", "RotRight"})
+  for (const std::string action : {"FrontS", "Front", "FrontF", "Back", "SideWalkLeft", "SideWalkRight", "RotLeft", "RotRight", "RotLeftS", "RotRightS"})
     for (const Walked& w : walk(action, WalkSet::Server)) {
       EXPECT_FALSE(w.fell) << action;
       if (action == "FrontF") EXPECT_GT(w.forward_m_s, 0.15) << action;  // 0.37 m/s on the server
@@ -79,6 +79,9 @@ TEST(Walking, TheServersWalksWalkOnSimbodyToo) {
       if (action == "RotLeft") EXPECT_GT(w.turn_deg_s, 20) << action;
       // The server turns it at 66 deg/s; Simbody at 9-35 (its floor does not hold this turn).
       if (action == "RotRight") EXPECT_LT(w.turn_deg_s, -5) << action;
+      // The small turns: 22 and -20 deg/s on the server, 23 and -22 on Simbody.
+      if (action == "RotLeftS") EXPECT_GT(w.turn_deg_s, 10) << action;
+      if (action == "RotRightS") EXPECT_LT(w.turn_deg_s, -10) << action;
     }
 }
 
