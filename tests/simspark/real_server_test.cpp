@@ -140,7 +140,7 @@ TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
 // A thesis plan (experiment 1: 3 m to a point beside the start) walked on the server with the
 // walks tuned for it and the domain calibrated there, keeping to the plan while on course
 // (replan = "deviation"): it reaches the goal without a fall (23.5 s, 41 behaviours, 9 replans). Not every
-// plan does yet: without noise experiments 1, 3, 4 and 5 reach the goal and 2 falls after 4.8 s;
+// plan does yet: without noise experiments 1, 3, 4 and 5 reach the goal and 2 falls after 55.9 s;
 // with beam noise experiment 1 reached it in 6 of 6 runs on the server (docs/walking.md).
 TEST(RealServer, APlanIsWalkedToTheGoal) {
   REQUIRE_REAL_SERVER();
