@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -122,6 +123,17 @@ TEST(RealServer, TheOptimizedSideKickKicksWithoutFalling) {
   const nlohmann::json kick =
       firstExperiment(runSkillforge("run " + shipped("kicks/side_kick_left_optimized.cfg") + server.option() + " --json"));
   EXPECT_GT(kick["ball_displacement_m"]["y"].get<double>(), 2.5) << kick.dump();
+  EXPECT_FALSE(kick["fell"].get<bool>());
+}
+
+// The 4 m kick (thesis table 3.8) lands within 0.3 m of 4 m straight ahead (4.09 m), standing.
+TEST(RealServer, TheFourMetreKickLandsWithinThirtyCentimetres) {
+  REQUIRE_REAL_SERVER();
+  const Wrapper server(testDir());
+  const nlohmann::json kick =
+      firstExperiment(runSkillforge("run " + shipped("kicks/distance_kick_4m_optimized.cfg") + server.option() + " --json"));
+  const double x = kick["ball_displacement_m"]["x"].get<double>(), y = kick["ball_displacement_m"]["y"].get<double>();
+  EXPECT_LT(std::hypot(x - 4.0, y), 0.3) << kick.dump();
   EXPECT_FALSE(kick["fell"].get<bool>());
 }
 
