@@ -31,7 +31,7 @@ target_compile_definitions(skillforge_bench_optimizers PRIVATE
   SKILLFORGE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${SKILLFORGE_PLUGIN_INSTALL_DIR}")
 add_dependencies(skillforge_bench_optimizers skillforge_optimizer_random skillforge_optimizer_hc
                  skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
-                 skillforge_optimizer_tabu skillforge_optimizer_cmaes)
+                 skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_optimizer_de)
 if(Pagmo_FOUND)
   target_sources(skillforge_bench_optimizers PRIVATE optimizers/pagmo_contestants.cpp
                  ${PROJECT_SOURCE_DIR}/plugins/optimizers/pagmo/pagmo_algorithms.cpp)

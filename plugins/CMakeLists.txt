@@ -23,6 +23,7 @@ add_subdirectory(optimizers/sa)
 add_subdirectory(optimizers/ga)
 add_subdirectory(optimizers/tabu)
 add_subdirectory(optimizers/cmaes)
+add_subdirectory(optimizers/de)
 add_subdirectory(optimizers/pagmo)  # optional: needs pagmo2
 add_subdirectory(executors/common)
 add_subdirectory(executors/serial)

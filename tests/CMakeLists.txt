@@ -74,7 +74,7 @@ target_compile_definitions(skillforge_tests PRIVATE SKILLFORGE_EXE="$<TARGET_FIL
 add_dependencies(skillforge_tests skillforge skillforge_optimizer_random skillforge_executor_serial
                  skillforge_skill_slot skillforge_skill_step skillforge_skill_cpg skillforge_skill_gait skillforge_simulator_simbody
                  skillforge_optimizer_hc skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
-                 skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_executor_threads skillforge_executor_processes
+                 skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_optimizer_de skillforge_executor_threads skillforge_executor_processes
                  skillforge_search_astar skillforge_search_greedy skillforge_search_arastar skillforge_objective_kick_to_point skillforge_objective_walk
                  skillforge_objective_lua skillforge_objective_side_kick skillforge_objective_forward_kick
                  skillforge_objective_distance_kick

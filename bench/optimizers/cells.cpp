@@ -26,6 +26,7 @@ kernel::BenchmarkProblem makeInstance(const Cell& cell, std::uint64_t seed) {
   settings.set("noiseSigma", Value(0.0));  // the benchmark adds its own, counted per run
   settings.set("instanceSeed", Value(static_cast<std::int64_t>(seed)));
   settings.set("start", Value(0.0));
+  settings.set("scale", Value(kRealScaleOfWidth));  // the problem's default: a tenth of the width
   return kernel::BenchmarkProblem(settings);
 }
 

@@ -1,9 +1,6 @@
-// SkillForge's optimizer plugins in the benchmark. One setting per algorithm for every cell: a
-// neighbour moves each coordinate by up to 0.5 (5% of the box's width), and hcr, tabu and sa adapt
-// that range by the 1/5th success rule (`stepAdaptation`) and re-evaluate their current solution
-// every 3 iterations where the objective is noisy (`reevaluate`); CMA-ES starts with sigma = 2
-// (0.2 of the width). SA cools from T = 10 to about 0.07 over the budget, the schedule pagmo's sa_corana
-// follows (Ts = 10 to Tf = 0.1). Nothing is tuned per cell; --set changes any of it.
+// SkillForge's optimizer plugins in the benchmark, each at its defaults, as a user gets them:
+// the problem's scale (problem.scale, a tenth of the box's width by default) sets their steps and
+// spreads. Nothing is tuned per cell or per algorithm; --set changes any setting.
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
@@ -65,18 +62,8 @@ void runPlugin(const kernel::SelectedPlugin& plugin, const RunInput& in) {
 }  // namespace
 
 std::vector<Contestant> skillforgeContestants(const std::string& plugin_dir, const std::vector<std::string>& overrides) {
-  const Value step_min(-0.5), step_max(0.5);
-  std::vector<PluginSetup> setups = {
-      {"random", {}},
-      {"hc", {{"minChange", step_min}, {"maxChange", step_max}}},
-      {"hcr", {{"minChange", step_min}, {"maxChange", step_max}, {"stepAdaptation", Value(true)}, {"reevaluate", Value(3)}}},
-      {"sa",
-       {{"minChange", step_min}, {"maxChange", step_max}, {"stepAdaptation", Value(true)}, {"reevaluate", Value(3)},
-        {"temperature", Value(10.0)}, {"cool", Value(0.998)}}},
-      {"ga", {{"minChange", step_min}, {"maxChange", step_max}}},
-      {"tabu", {{"minChange", step_min}, {"maxChange", step_max}, {"stepAdaptation", Value(true)}, {"reevaluate", Value(3)}}},
-      {"cmaes", {{"minChange", Value(-1.0)}, {"maxChange", Value(1.0)}, {"sigma0", Value(2.0)}}},
-  };
+  std::vector<PluginSetup> setups = {{"random", {}}, {"hc", {}},   {"hcr", {}},  {"sa", {}},
+                                     {"ga", {}},     {"tabu", {}}, {"cmaes", {}}, {"de", {}}};
   for (const std::string& o : overrides) {  // "sf:ALGORITHM.KEY=VALUE"
     const auto dot = o.find('.'), eq = o.find('=');
     if (o.rfind("sf:", 0) != 0 || dot == std::string::npos || eq == std::string::npos || eq < dot)

@@ -6,6 +6,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(OnePlusOneOptimizer LANGUAGES CXX)
 
-find_package(SkillForge 0.7 REQUIRED)
+find_package(SkillForge 0.8 REQUIRED)
 
 skillforge_add_plugin(one_plus_one KIND optimizer SOURCES one_plus_one.cpp)

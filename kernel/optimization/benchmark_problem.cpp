@@ -69,6 +69,8 @@ SettingsSchema BenchmarkProblem::schema() {
       {"noiseSigma", Value(0.0), "standard deviation of additive Gaussian noise on each evaluation", 0},
       {"instanceSeed", Value(1), "seeds the shift and rotation: the same instance for every run seed", 0},
       {"start", Value(0.0), "the starting point, every variable"},
+      {"scale", Value(kRealScaleOfWidth),
+       "each variable's typical change, a fraction of the box's width, in (0, 1]: optimizers' steps and spreads"},
   };
 }
 
@@ -93,9 +95,13 @@ BenchmarkProblem::BenchmarkProblem(const Settings& settings) {
   if (start < lower || start > upper)
     throw InputError(settings.at("start").where.describe() + ": problem.start must lie within [lower, upper]");
   noise_sigma_ = settings.real("noiseSigma");
+  const double scale = settings.real("scale");
+  if (!(scale > 0) || scale > 1)
+    throw InputError(settings.at("scale").where.describe() + ": problem.scale = " + std::to_string(scale) +
+                     " must be in (0, 1]: a fraction of the box's width (larger would step outside the box)");
 
   for (int i = 0; i < n; ++i)
-    space_.push_back({"x" + std::to_string(i), start, lower, upper, ParameterKind::Real});
+    space_.push_back({"x" + std::to_string(i), start, lower, upper, ParameterKind::Real, scale * (upper - lower)});
 
   Random random(static_cast<std::uint64_t>(settings.integer("instanceSeed")));
   optimum_ = Eigen::VectorXd::Zero(n);

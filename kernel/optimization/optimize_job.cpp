@@ -92,6 +92,10 @@ OptimizeJob::OptimizeJob(const fs::path& config_file, PluginRegistry& registry, 
     auto setup = std::make_unique<ExperimentSetup>(config, registry, overrides.experiment);
     problem_ = std::make_unique<BehaviourOptimization>(std::move(setup), objectiveFromConfig(config, registry), deriveSeed(seed_, 1));
   }
+  // A skill model's scales reach every optimizer: one out of range is the model's error, named here.
+  for (const ParameterSpec& p : problem_->space())
+    if (const std::string problem = scaleProblem(p); !problem.empty())
+      throw InputError(config.at(benchmark ? "problem" : "behaviour").where.describe() + ": " + problem);
   repetitions_ = problem_->repetitions();
   validation_experiments_ = static_cast<std::uint64_t>(config.integer("validation"));
 

@@ -167,6 +167,18 @@ Settings readThesisKeys(const Settings& given, PluginRegistry& registry, const S
       skill_schema = *registry.get(PluginKind::SkillModel, name).info().schema;
     }
   }
+  // The thesis's change ranges given at the top level, as the thesis wrote them, ask for the
+  // thesis's algorithm: its neighbourhood and fixed steps (the plugins' `thesis` setting), where
+  // the plugins' defaults are scaled, adaptive searches.
+  if (inSchema(algorithm_schema, "thesis") && !config.at("algorithm").find("thesis"))
+    for (const char* key : {"minChange", "maxChange", "minChangeDelta", "maxChangeDelta"})
+      if (const Value* range = config.find(key)) {
+        Value thesis(true);
+        thesis.where = range->where;
+        thesis.path = "algorithm.thesis";
+        groupOf(config, "algorithm").set("thesis", thesis);
+        break;
+      }
   std::vector<std::string> keys;
   for (const auto& [key, value] : config.members()) keys.push_back(key);
   for (const std::string& key : keys) {

@@ -76,6 +76,20 @@ TEST_F(BadConfig, OutOfRangeNumber) {
   expectOneLineError(r, 2, {"run.cfg:1: 'problem.dimension' is 0, outside [1, 10000]"});
 }
 
+TEST_F(BadConfig, AScaleOutsideTheBoxsWidth) {
+  for (const char* scale : {"0.0", "-0.1", "1.5"}) {
+    const auto r = runSkillforge("check " + cfg(std::string("problem = { function = \"sphere\";\n scale = ") + scale +
+                                                "; };\nalgorithm = { name = \"hcr\"; };\n"));
+    expectOneLineError(r, 2, {"run.cfg:2: problem.scale = ", "must be in (0, 1]"});
+  }
+}
+
+TEST_F(BadConfig, UnknownSettingOfAnOptimizerSuggestsTheNearest) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; };\n"
+                                              "algorithm = { name = \"tabu\"; tabuRadus = 1.0; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2: unknown setting 'algorithm.tabuRadus' for optimizer 'tabu'; did you mean 'tabuRadius'?"});
+}
+
 TEST_F(BadConfig, UnknownBenchmarkFunction) {
   const auto r = runSkillforge("check " + cfg("problem = { function = \"spere\"; };\nalgorithm = { name = \"random\"; };\n"));
   expectOneLineError(r, 2, {"run.cfg:1: unknown benchmark function 'spere'; did you mean 'sphere'?"});

@@ -70,3 +70,18 @@ TEST_F(PluginDefaults, TheThesisObjectiveKeysSelectObjectivePlugins) {
 
   EXPECT_THROW(thesisKeys("objectiveScript = \"f.lua\";\nobjective = \"side_kick\";\n"), InputError);
 }
+
+TEST_F(PluginDefaults, TheThesisChangeRangesAskForTheThesisAlgorithm) {
+  const Settings thesis = thesisKeys("algorithm = \"hcr\";\nminChange = -5.0;\nmaxChange = 5.0;\n");
+  EXPECT_TRUE(thesis.at("algorithm").flag("thesis"));
+  EXPECT_EQ(thesis.at("algorithm").at("thesis").where.line, 2);  // the key that asked for it
+  EXPECT_DOUBLE_EQ(thesis.at("algorithm").real("minChange"), -5.0);
+  // Without them, or in the algorithm's own group, the plugin's defaults (scaled, adaptive steps).
+  EXPECT_EQ(thesisKeys("algorithm = \"hcr\";\n").at("algorithm").find("thesis"), nullptr);
+  EXPECT_EQ(thesisKeys("algorithm = { name = \"hcr\"; minChange = -1.0; };\n").at("algorithm").find("thesis"), nullptr);
+  // A config that says which it wants keeps it.
+  EXPECT_FALSE(thesisKeys("algorithm = { name = \"hcr\"; thesis = false; };\nminChange = -5.0;\n")
+                   .at("algorithm").flag("thesis"));
+  // An algorithm without a thesis form (de) takes none.
+  EXPECT_EQ(thesisKeys("algorithm = \"random\";\nbatch = 3;\n").at("algorithm").find("thesis"), nullptr);
+}

@@ -66,17 +66,27 @@ TEST_P(EveryOptimizer, SurvivesFailedEvaluations) {
 
 std::vector<Case> everyOptimizer() {
   std::vector<Case> cases = {
-      {"hc", "minChange = -1.0; maxChange = 1.0;", 2000, -1e-6},
-      {"hcr", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
-      {"tabu", "minChange = -0.5; maxChange = 0.5;", 3000, -2.0},
-      {"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0},
-      {"ga", "minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0},
-      {"cmaes", "minChange = -1.0; maxChange = 1.0;", 3000, -1e-8},
+      // At their defaults: steps from the space's scale (a tenth of the box here), adapted.
+      {"hc", "", 2000, -1e-6},
+      {"hcr", "", 3000, -1e-6},
+      {"tabu", "", 3000, -1e-6},
+      {"sa", "", 3000, -1e-4},
+      {"ga", "", 3000, -0.1},
+      {"cmaes", "", 3000, -1e-8},
+      {"de", "", 3000, -1e-3},
+      // The thesis's algorithms, as a config with the thesis's keys gets them.
+      {"hc", "thesis = true; minChange = -1.0; maxChange = 1.0;", 2000, -1e-6, "thesis"},
+      {"hcr", "thesis = true; minChange = -0.5; maxChange = 0.5;", 3000, -2.0, "thesis"},
+      {"tabu", "thesis = true; minChange = -0.5; maxChange = 0.5;", 3000, -2.0, "thesis"},
+      {"sa", "thesis = true; minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995;", 3000, -2.0, "thesis"},
+      {"ga", "thesis = true; minChange = -1.0; maxChange = 1.0; popSize = 30; nElite = 2;", 6000, -1.0, "thesis"},
+      {"cmaes", "thesis = true; minChange = -1.0; maxChange = 1.0;", 3000, -1e-8, "thesis"},
       // The 1/5th success rule closes in on the optimum where fixed ranges only hop around it.
-      {"hcr", "minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6, "adaptive"},
-      {"tabu", "minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6, "adaptive"},
-      {"sa", "minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995; stepAdaptation = true;", 3000, -1e-3,
-       "adaptive"},
+      {"hcr", "thesis = true; minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6, "thesis_adaptive"},
+      {"tabu", "thesis = true; minChange = -0.5; maxChange = 0.5; stepAdaptation = true;", 3000, -1e-6,
+       "thesis_adaptive"},
+      {"sa", "thesis = true; minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995; stepAdaptation = true;",
+       3000, -1e-3, "thesis_adaptive"},
   };
 #ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN  // the pagmo2 bridge, built where pagmo2 is installed
   struct PagmoCase {
@@ -123,23 +133,19 @@ TEST(PagmoBridge, CanBeDroppedMidRunWhilePagmoWaitsForAFitness) {
 }
 #endif
 
-// The start is lucky once: its first evaluation says 100, every later one the truth. A search
+// The start is lucky once: its first evaluation says 100, every later one the truth (with a
+// trace of noise, so no value repeats and re-evaluating goes on, as under real noise). A search
 // that trusts that value never moves; re-evaluating wears the luck down and the search goes on.
 class LuckyStart : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LuckyStart, ReevaluatingTheCurrentSolutionWearsDownALuckyValue) {
   for (const bool reevaluate : {false, true}) {
-    OptimizerRun run(GetParam(), box(4, 3.0), std::string("minChange = -0.5; maxChange = 0.5; ") +
-                                                  (reevaluate ? "reevaluate = 3;" : ""));
-    bool first = true;
-    run.run([&](const ParameterVector& x) {
-      if (first) {
-        first = false;
-        return 100.0;
-      }
-      return sphere(x);
-    }, 600);
-    const double last = sphere(run.evaluated.back().first);  // the start is at -16, the optimum at 0
+    OptimizerRun run(GetParam(), box(4, 3.0), reevaluate ? "reevaluate = 3;" : "reevaluate = 0;");
+    int k = 0;
+    run.run([&](const ParameterVector& x) { return k++ == 0 ? 100.0 : sphere(x) + 1e-9 * (k % 7); }, 600);
+    double last = -std::numeric_limits<double>::infinity();  // where the search is: the best of its last 50
+    for (std::size_t e = run.evaluated.size() - 50; e < run.evaluated.size(); ++e)
+      last = std::max(last, sphere(run.evaluated[e].first));  // the start is at -16, the optimum at 0
     if (reevaluate)
       EXPECT_GT(last, -1.0) << GetParam() << " did not get past the lucky start";
     else if (GetParam() != "sa")  // sa may still accept a worse move; the others are stuck for good
@@ -185,35 +191,44 @@ TEST(SimulatedAnnealing, RejectsANegativeTemperature) {
   EXPECT_THROW(OptimizerRun("sa", box(2, 0), "temperature = -1.0;"), InputError);
 }
 
-TEST(SimulatedAnnealing, AcceptsAWorseMoveWithProbabilityExpDeltaOverT) {
-  // A fitness that is 0 at the start and -1 everywhere else: every move is worse by exactly 1;
-  // with T = 1 and no cooling it is accepted with probability e^-1.
-  OptimizerRun run("sa", box(1, 0.0), "temperature = 1.0; cool = 1.0; saRestart = 100000000;");
+// The share of moves accepted when every move is worse than the current solution by `worse`.
+double acceptedShare(const std::string& settings, double worse) {
+  OptimizerRun run("sa", box(1, 0.0), settings + " cool = 1.0; saRestart = 100000000; reevaluate = 0;");
   const auto start = run.optimizer->ask();
   run.optimizer->tell(start, {0.0});
   int accepted = 0;
   const int trials = 20000;
-  ParameterVector previous = start[0];
   double current_fitness = 0;
   for (int t = 0; t < trials; ++t) {
     const auto batch = run.optimizer->ask();
-    // The candidate is a neighbour of the current solution; we learn whether the last move was
-    // accepted by where the next neighbour is centred. Simpler: score relative to the current.
-    const double f = current_fitness - 1.0;
+    // We learn whether the move was accepted from the current fitness the status reports.
+    const double f = current_fitness - worse;
     run.optimizer->tell(batch, {f});
     const std::string status = run.optimizer->status();
     const double now = std::stod(status.substr(status.find("current=") + 8));
     if (now == f) ++accepted;
     current_fitness = now;
-    previous = batch[0];
   }
-  EXPECT_NEAR(static_cast<double>(accepted) / trials, std::exp(-1.0), 0.015);
+  return static_cast<double>(accepted) / trials;
+}
+
+TEST(SimulatedAnnealing, AcceptsAWorseMoveWithProbabilityExpDeltaOverT) {
+  // Every move is worse by exactly 1; with T = 1 (fitness units) it is accepted with probability e^-1.
+  EXPECT_NEAR(acceptedShare("thesis = true; temperature = 1.0;", 1.0), std::exp(-1.0), 0.015);
+}
+
+TEST(SimulatedAnnealing, ItsDefaultTemperatureIsRelativeToTheFitnessSpread) {
+  // Every move is worse by the same D: the observed spread is D, so T = D and the share is e^-1
+  // whatever D's scale; the thesis's T = 1 in fitness units accepts nothing of D = 1000.
+  for (const double worse : {1e-3, 1.0, 1e3})
+    EXPECT_NEAR(acceptedShare("relativeTemperature = 1.0;", worse), std::exp(-1.0), 0.015) << worse;
+  EXPECT_LT(acceptedShare("thesis = true; temperature = 1.0;", 1e3), 1e-3);
 }
 
 TEST(TabuSearch, NeverRetriesASolutionLikeOneItTried) {
   // One parameter, neighbours anywhere in [0, 4], its step 2: with a threshold of 0.05 no two
   // tried solutions may lie within 0.1 of each other (12 of them leave plenty of room).
-  OptimizerRun run("tabu", box(1, 2.0, 0.0, 4.0), "minChange = -2.0; maxChange = 2.0; threshold = 0.05;");
+  OptimizerRun run("tabu", box(1, 2.0, 0.0, 4.0), "thesis = true; minChange = -2.0; maxChange = 2.0; threshold = 0.05;");
   run.run([](const ParameterVector&) { return 0.0; }, 12);  // flat: it never moves
   for (std::size_t i = 0; i < run.evaluated.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -221,9 +236,45 @@ TEST(TabuSearch, NeverRetriesASolutionLikeOneItTried) {
 }
 
 TEST(TabuSearch, TheThesisSumTestIsAvailable) {
-  OptimizerRun run("tabu", box(2, 0.0), "similarity = \"sum\"; threshold = 0.5;");
+  OptimizerRun run("tabu", box(2, 0.0), "thesis = true; similarity = \"sum\"; threshold = 0.5;");
   EXPECT_GT(run.run(sphere, 200), -2.0);
   EXPECT_THROW(OptimizerRun("tabu", box(2, 0.0), "similarity = \"cosine\";"), InputError);
+}
+
+TEST(TabuSearch, DiffersFromHcrInHighDimensions) {
+  // At their defaults, in 20 dimensions: the tabu test fires (a neighbour too near a tried point
+  // is drawn again), so the runs differ; the thesis's tests never fire there, and tabu was hcr.
+  OptimizerRun tabu("tabu", box(20, 5.0), ""), hcr("hcr", box(20, 5.0), "");
+  tabu.run(sphere, 300);
+  hcr.run(sphere, 300);
+  EXPECT_NE(tabu.evaluated, hcr.evaluated);
+  const std::string status = tabu.optimizer->status();
+  EXPECT_GT(std::stoll(status.substr(status.find("rejected=") + 9)), 0) << status;
+  OptimizerRun thesis_tabu("tabu", box(20, 5.0), "thesis = true;"), thesis_hcr("hcr", box(20, 5.0), "thesis = true;");
+  thesis_tabu.run(sphere, 300);
+  thesis_hcr.run(sphere, 300);
+  EXPECT_EQ(thesis_tabu.evaluated, thesis_hcr.evaluated);  // why the default changed
+}
+
+TEST(Optimizers, StepsFollowTheSpacesScale) {
+  // The same problem in two units (x and 1000 x, scale and bounds alike): an optimizer at its
+  // defaults makes the same run, scaled, because its steps are the space's scale.
+  for (const std::string algorithm : {"hcr", "tabu", "sa", "ga", "cmaes", "de", "hc"}) {
+    SearchSpace small = box(5, 2.0, -5, 5), large = box(5, 2000.0, -5000, 5000);
+    for (auto& p : small) p.scale = 0.5;
+    for (auto& p : large) p.scale = 500;
+    OptimizerRun a(algorithm, small, ""), b(algorithm, large, "");
+    a.run(sphere, 200);
+    b.run([](const ParameterVector& x) {
+      ParameterVector y = x;
+      for (double& v : y) v /= 1000;
+      return sphere(y);
+    }, 200);
+    ASSERT_EQ(a.evaluated.size(), b.evaluated.size()) << algorithm;
+    for (std::size_t k = 0; k < a.evaluated.size(); ++k)
+      for (std::size_t i = 0; i < 5; ++i)
+        ASSERT_NEAR(a.evaluated[k].first[i] * 1000, b.evaluated[k].first[i], 1e-6) << algorithm << " " << k;
+  }
 }
 
 TEST(Cmaes, SolvesARotatedIllConditionedEllipsoid) {

@@ -1,19 +1,33 @@
 // CMA-ES (Hansen, "The CMA Evolution Strategy: A Tutorial", 2016) with IPOP restarts: beyond the
 // thesis, the state of the art for tuning noisy robot skills.
 //
-// It searches in normalized coordinates, each parameter in units of its own step (half its
-// change range: minChange..maxChange degrees for angles, minChangeDelta..maxChangeDelta seconds
-// for durations), starting at the hand-made behaviour with step size sigma0. A sample outside
+// It searches in normalized coordinates, each parameter in units of its own step: its typical
+// change (the search space's scale), or with `thesis = true` half its change range (minChange..
+// maxChange degrees for angles, minChangeDelta..maxChangeDelta seconds for durations), starting at the hand-made behaviour with step size sigma0. A sample outside
 // the bounds is drawn again (up to 10 times), then clamped, and the clamped point is what is
 // evaluated and learned from. A run restarts from the best point so far with twice the
 // population (IPOP) once sigma collapses, the best fitness stagnates or C is ill-conditioned.
+//
+// Beyond Hansen's tutorial, by default (not with `thesis = true`): each generation also evaluates
+// its mean, which is not ranked. The mean lies nearer the optimum than any sample (a sample is
+// sigma sqrt(n) away from it), so the best point a run has evaluated, the one a user takes, is
+// better, and under noise it is a point the search trusts rather than a lucky sample; it costs
+// one evaluation in lambda + 1. The mean also competes for the best point restarts go back to.
+//
+// And noise handling in the spirit of UH-CMA-ES (Hansen et al. 2009): the mean is evaluated twice,
+// and the difference of the two measures the noise. Where the noise's standard deviation is above
+// `noiseRatio` of the spread of a generation's fitness (the ranking is then noise as much as
+// signal), the population grows by half, at most every 10 generations, up to 4 times its first
+// size: more samples per update average the noise out (measured: doubling lambda wins every noisy
+// cell of bench/optimizers and loses the noise-free ones, so it is done only where noise is seen).
+// Two equal values of the first mean say the objective is deterministic: the second evaluation stops.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
+#include "adaptive_neighbourhood.hpp"
 #include "local_search.hpp"
-#include "neighbourhood.hpp"
 
 namespace {
 using namespace skillforge;
@@ -24,25 +38,31 @@ using Eigen::VectorXd;
 class Cmaes final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + SettingsSchema{
+    return thesisSchema() + ChangeRanges::schema() + SettingsSchema{
         {"sigma0", Value(1.0), "initial step size, in units of each parameter's step", 1e-12, 1e6},
         {"popSize", Value(0), "samples per generation, 2 or more (0: 4 + 3 ln n)", 0, 100000},
         {"restarts", Value(9), "IPOP restarts, each with twice the population", 0, 100},
         {"tolX", Value(1e-7), "restart when sigma times the largest axis falls below this", 0, 1},
+        {"noiseRatio", Value(0.3),
+         "without thesis: grow the population where the noise's sd exceeds this fraction of a generation's fitness spread",
+         0, 1e9},
     };
   }
   explicit Cmaes(const OptimizerContext& c)
       : space_(c.space), ranges_(ChangeRanges::from(c.settings)), n_(static_cast<int>(c.space.size())),
         sigma0_(c.settings.real("sigma0")), max_restarts_(static_cast<int>(c.settings.integer("restarts"))),
-        tol_x_(c.settings.real("tolX")), random_(c.seed) {
+        tol_x_(c.settings.real("tolX")), noise_ratio_(c.settings.real("noiseRatio")), random_(c.seed) {
     requireParameters(space_, "cmaes");
     const int given = static_cast<int>(c.settings.integer("popSize"));
     if (given == 1)  // one sample a generation ranks nothing: CMA-ES needs two to select from
       throw InputError(c.settings.at("popSize").where.describe() + ": popSize = 1 is too small for CMA-ES; give 2 or more (0: 4 + 3 ln n)");
     lambda_ = given > 0 ? given : 4 + static_cast<int>(std::floor(3 * std::log(n_)));
     lambda_ = std::max(lambda_, 2);
+    first_lambda_ = lambda_;
     origin_ = initialPoint(space_);
-    for (const auto& p : space_) scale_.push_back(ranges_.scale(p));
+    const bool thesis = c.settings.flag("thesis");
+    evaluate_mean_ = !thesis;
+    for (const auto& p : space_) scale_.push_back(thesis ? ranges_.scale(p) : typicalChange(p));
     best_z_ = VectorXd::Zero(n_);
     startRun(best_z_);
   }
@@ -64,6 +84,8 @@ class Cmaes final : public Optimizer {
       samples_[std::size_t(k)] = toZ(x);
       batch.push_back(x);
     }
+    if (evaluate_mean_) batch.push_back(clampToBounds(space_, toX(mean_)));
+    if (evaluate_mean_ && !noise_free_) batch.push_back(batch.back());  // its second value measures the noise
     return batch;
   }
 
@@ -73,13 +95,19 @@ class Cmaes final : public Optimizer {
       best_fitness_ = fitness[0];
       return;
     }
-    std::vector<std::size_t> order(candidates.size());
+    std::vector<std::size_t> order(samples_.size());  // the samples; the mean, if asked, comes after them
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
     if (fitness[order[0]] > best_fitness_) {
       best_fitness_ = fitness[order[0]];
       best_z_ = samples_[order[0]];
     }
+    const std::size_t mean_at = samples_.size();
+    if (candidates.size() > mean_at && fitness[mean_at] > best_fitness_) {
+      best_fitness_ = fitness[mean_at];
+      best_z_ = toZ(candidates[mean_at]);
+    }
+    if (candidates.size() > mean_at + 1) measureNoise(fitness, fitness[mean_at] - fitness[mean_at + 1]);
     update(order);
     history_.push_back(fitness[order[0]]);
     ++generation_;
@@ -93,11 +121,44 @@ class Cmaes final : public Optimizer {
   bool done() const override { return restarts_ >= max_restarts_ && shouldRestart(); }
 
   std::string status() const override {
-    return "sigma=" + describe(sigma_) + " lambda=" + std::to_string(lambda_) + " restarts=" + std::to_string(restarts_);
+    return "sigma=" + describe(sigma_) + " lambda=" + std::to_string(lambda_) + " restarts=" + std::to_string(restarts_) +
+           (noise_measurements_ > 0 ? " noise/spread=" + describe(std::sqrt(noise_variance_ / std::max(spread_variance_, 1e-300))) : "");
   }
 
  private:
-  void startRun(const VectorXd& mean) {
+  // UH-CMA-ES's idea, simplified: from `difference`, two evaluations of one point, and the
+  // spread of the samples' fitness, whether the ranking is noise; if so the population grows.
+  void measureNoise(const std::vector<double>& fitness, double difference) {
+    if (!std::isfinite(difference)) return;
+    if (noise_measurements_ == 0 && difference == 0) {
+      noise_free_ = true;
+      return;
+    }
+    double sum = 0, squares = 0;
+    int finite = 0;
+    for (std::size_t k = 0; k < samples_.size(); ++k)
+      if (std::isfinite(fitness[k])) {
+        sum += fitness[k];
+        squares += fitness[k] * fitness[k];
+        ++finite;
+      }
+    if (finite < 2) return;
+    const double spread = std::max(0.0, (squares - sum * sum / finite) / (finite - 1));
+    const double w = noise_measurements_ == 0 ? 1.0 : kNoiseWeight;
+    noise_variance_ = (1 - w) * noise_variance_ + w * 0.5 * difference * difference;
+    spread_variance_ = (1 - w) * spread_variance_ + w * spread;
+    ++noise_measurements_;
+    ++since_growth_;
+    const bool noisy = noise_variance_ > noise_ratio_ * noise_ratio_ * spread_variance_;
+    if (noisy && since_growth_ >= kGrowthEvery && lambda_ < kMaxGrowth * first_lambda_) {
+      lambda_ = std::min(kMaxGrowth * first_lambda_, (3 * lambda_ + 1) / 2);
+      setPopulation();
+      since_growth_ = 0;
+    }
+  }
+
+  // Lambda's weights and learning rates (Hansen's defaults for n and lambda).
+  void setPopulation() {
     mu_ = lambda_ / 2;
     weights_.resize(mu_);
     for (int i = 0; i < mu_; ++i) weights_[i] = std::log(mu_ + 0.5) - std::log(i + 1.0);
@@ -110,6 +171,10 @@ class Cmaes final : public Optimizer {
     c_1_ = 2 / ((n + 1.3) * (n + 1.3) + mu_eff_);
     c_mu_ = std::min(1 - c_1_, 2 * (mu_eff_ - 2 + 1 / mu_eff_) / ((n + 2) * (n + 2) + mu_eff_));
     chi_n_ = std::sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n));
+  }
+
+  void startRun(const VectorXd& mean) {
+    setPopulation();
     mean_ = mean;
     sigma_ = sigma0_;
     C_ = MatrixXd::Identity(n_, n_);
@@ -187,7 +252,7 @@ class Cmaes final : public Optimizer {
   int n_;
   double sigma0_;
   int max_restarts_;
-  double tol_x_;
+  double tol_x_, noise_ratio_;
   Random random_;
   ParameterVector origin_;
   std::vector<double> scale_;
@@ -198,7 +263,13 @@ class Cmaes final : public Optimizer {
   MatrixXd C_, B_;
   double sigma_ = 1;
   bool eigen_stale_ = false;
-  std::vector<VectorXd> samples_;
+  std::vector<VectorXd> samples_;  // the last ask()'s samples, in z
+  bool evaluate_mean_ = true;
+  static constexpr double kNoiseWeight = 0.2;  // the noise estimates follow the last five or so generations
+  static constexpr int kGrowthEvery = 10, kMaxGrowth = 4;
+  bool noise_free_ = false;
+  int noise_measurements_ = 0, since_growth_ = 0, first_lambda_ = 0;
+  double noise_variance_ = 0, spread_variance_ = 0;
   std::vector<double> history_;
   int run_generation_ = 0, generation_ = 0, restarts_ = 0;
   bool started_ = false;

@@ -10,7 +10,7 @@
 
 #include <skillforge/skillforge.hpp>
 
-#include "neighbourhood.hpp"
+#include "adaptive_neighbourhood.hpp"
 
 namespace skillforge::optimizers {
 
@@ -30,22 +30,33 @@ struct Reevaluation {
   bool pending = false;
 
   static SettingsSchema schema() {
-    return {{"reevaluate", Value(0),
-             "every this many iterations, evaluate the current solution again and keep the mean (0: never)", 0,
-             1000000}};
+    return {{"reevaluate", Value(-1),
+             "every this many iterations, evaluate the current solution again and keep the mean "
+             "(0: never; -1: 3, or never with thesis = true)",
+             -1, 1000000}};
   }
-  static Reevaluation from(const Settings& s) { return {static_cast<int>(s.integer("reevaluate"))}; }
+  static Reevaluation from(const Settings& s) {
+    const auto every = static_cast<int>(s.integer("reevaluate"));
+    return {every >= 0 ? every : (s.flag("thesis") ? 0 : kDefaultEvery)};
+  }
+  static constexpr int kDefaultEvery = 3;  // a quarter of a (1+1) search's evaluations, where it is noisy
 
-  // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean.
+  // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean. True when
+  // the mean went down: the incumbent was luckier than it is good.
   template <class Incumbent>
-  void record(Incumbent& current, double f) {
+  bool record(Incumbent& current, double f) {
     pending = false;
     if (f == current.fitness && current.evaluations == 1) {
       every = 0;  // the same value again: no noise to average out
-      return;
+      return false;
     }
+    const double before = current.fitness;
     current.addEvaluation(f);
+    return current.fitness < before;
   }
+
+  // Makes the next ask() a re-evaluation (where re-evaluating is on).
+  void dueNow() { since = every; }
 
   // In ask(): true when this batch is the re-evaluation of the current solution.
   bool startIfDue() {
@@ -60,6 +71,10 @@ struct Reevaluation {
 struct Incumbent : Scored {
   double sum = 0;
   int evaluations = 0;
+  // The adaptive step when it became current. Against a lucky value every neighbour fails, and
+  // the 1/5th rule shrinks the step for nothing; when a re-evaluation shows the luck, the step
+  // goes back to this (Neighbourhood::restore), or it would have collapsed before the luck wore off.
+  double step_factor = 1;
 
   void reset(ParameterVector at, double f) {
     x = std::move(at);
@@ -83,12 +98,13 @@ inline std::size_t bestIndex(const std::vector<double>& fitness) {
 
 // Hill climbing's move, hcr's and tabu's: to the best of the batch if it beats the current
 // solution (the first batch, the start, always); the step adaptation learns whether it did.
-inline void climb(Incumbent& current, bool& started, StepAdaptation& adaptation,
+inline void climb(Incumbent& current, bool& started, Neighbourhood& adaptation,
                   const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) {
   const std::size_t b = bestIndex(fitness);
   const bool improved = fitness[b] > current.fitness;
   if (!started || improved) current.reset(candidates[b], fitness[b]);
   if (started) adaptation.record(improved);
+  if (!started || improved) current.step_factor = adaptation.factor();
   started = true;
 }
 

@@ -2,12 +2,15 @@
 // step times -a, -1/a, 1/a and a (a = `acceleration`); move to the best of the four if it
 // improves, and make that the variable's new step (a step that keeps working grows, a reversed
 // one turns round); otherwise shrink the step by a. Steps start at each variable's change range
-// (maxChange, or maxChangeDelta for durations). Done once every step is below `minStep` of it.
+// (maxChange, or maxChangeDelta for durations) with `thesis = true`, by default at its typical
+// change (the search space's scale). Done once every step is below `minStep` of its start.
+// Beyond the thesis, by default the current solution is re-evaluated now and then (`reevaluate`)
+// so one lucky evaluation of a noisy objective does not stop the climb.
 #include <array>
 #include <cmath>
 
+#include "adaptive_neighbourhood.hpp"
 #include "local_search.hpp"
-#include "neighbourhood.hpp"
 
 namespace {
 using namespace skillforge;
@@ -16,24 +19,25 @@ using namespace skillforge::optimizers;
 class HillClimbing final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + SettingsSchema{
+    return thesisSchema() + ChangeRanges::schema() + Reevaluation::schema() + SettingsSchema{
         {"acceleration", Value(1.2), "how much a step grows after a good move and shrinks after a bad one", 1.0001, 100},
         {"minStep", Value(1e-6), "done when every step is below this fraction of its initial size", 0, 1},
     };
   }
   explicit HillClimbing(const OptimizerContext& c)
       : space_(c.space), ranges_(ChangeRanges::from(c.settings)), acceleration_(c.settings.real("acceleration")),
-        min_step_(c.settings.real("minStep")) {
+        min_step_(c.settings.real("minStep")), reevaluation_(Reevaluation::from(c.settings)) {
     requireParameters(space_, "hc");
     current_.x = initialPoint(space_);
+    const bool thesis = c.settings.flag("thesis");
     for (const auto& p : space_) {
-      step_.push_back(ranges_.upper(p));
-      initial_step_.push_back(ranges_.upper(p));
+      step_.push_back(thesis ? ranges_.upper(p) : typicalChange(p));
+      initial_step_.push_back(step_.back());
     }
   }
 
   std::vector<ParameterVector> ask() override {
-    if (!started_) return {current_.x};
+    if (!started_ || reevaluation_.startIfDue()) return {current_.x};
     std::vector<ParameterVector> batch;
     for (const double factor : factors()) {
       ParameterVector y = current_.x;
@@ -44,14 +48,18 @@ class HillClimbing final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
+    if (reevaluation_.pending) {
+      reevaluation_.record(current_, fitness[0]);
+      return;
+    }
     if (!started_) {
-      current_ = {candidates[0], fitness[0]};
+      current_.reset(candidates[0], fitness[0]);
       started_ = true;
       return;
     }
     const std::size_t b = bestIndex(fitness);
     if (fitness[b] > current_.fitness) {
-      current_ = {candidates[b], fitness[b]};
+      current_.reset(candidates[b], fitness[b]);
       step_[variable_] *= factors()[b];
     } else {
       step_[variable_] /= acceleration_;
@@ -74,12 +82,13 @@ class HillClimbing final : public Optimizer {
   ChangeRanges ranges_;
   double acceleration_, min_step_;
   std::vector<double> step_, initial_step_;
+  Reevaluation reevaluation_;
   std::size_t variable_ = 0;
-  Scored current_;
+  Incumbent current_;
   bool started_ = false;
 };
 
 }  // namespace
 
-SKILLFORGE_OPTIMIZER_PLUGIN(HillClimbing, "hc", "1.0.0",
+SKILLFORGE_OPTIMIZER_PLUGIN(HillClimbing, "hc", "1.1.0",
                             "Hill Climbing with acceleration (thesis): per-variable steps that grow and shrink")

@@ -1,15 +1,18 @@
 // Tabu Search (thesis §3.3.5.2): Hill Climbing Random that never evaluates a solution like one
 // it has already tried. The tried solutions are kept in a list of `listsize` (oldest out first).
 //
-// "Like": the thesis compared solutions by the sum of their differences under a threshold,
-// mixing degrees and seconds; on a sensitive kick that threw away good neighbours. Here, by
-// default, two solutions are alike when every parameter differs by less than `threshold` of its
-// own step (half its change range): scale-aware. similarity = "sum" restores the thesis's test.
+// "Like": with `thesis = true`, the thesis compared solutions by the sum of their differences
+// under a threshold (similarity = "sum"), or, in this project's fix, by every parameter differing
+// by less than `threshold` of its step (similarity = "normalized"). In 5 or more dimensions
+// neither test ever fires (some coordinate always differs by more), so the search was hcr's,
+// bit for bit. By default a neighbour is tabu when its distance to a tried solution, in units of
+// the current step (the adaptive neighbourhood's), is under `tabuRadius`: a neighbour that barely
+// moves away from a tried point is drawn again, in any dimension.
 #include <cmath>
 #include <deque>
 
+#include "adaptive_neighbourhood.hpp"
 #include "local_search.hpp"
-#include "neighbourhood.hpp"
 
 namespace {
 using namespace skillforge;
@@ -18,21 +21,24 @@ using namespace skillforge::optimizers;
 class TabuSearch final : public Optimizer {
  public:
   static SettingsSchema schema() {
-    return ChangeRanges::schema() + StepAdaptation::schema() + Reevaluation::schema() + SettingsSchema{
+    return Neighbourhood::schema() + Reevaluation::schema() + SettingsSchema{
         {"batch", Value(1), "neighbours tried per iteration (evaluated in parallel)", 1, 10000},
         {"listsize", Value(1000), "how many tried solutions the tabu list keeps", 1, 1000000},
         {"similarity", Value("normalized"),
          "\"normalized\": alike when every parameter differs by less than threshold x its step; "
          "\"sum\": the thesis's test, alike when the sum of the differences is under threshold"},
-        {"threshold", Value(0.05), "how close two solutions must be to count as the same", 0, 1e9},
+        {"threshold", Value(0.05), "with thesis = true: how close two solutions must be to count as the same", 0, 1e9},
+        {"tabuRadius", Value(0.5),
+         "without thesis: a neighbour closer than this many steps (Euclidean, in step units) to a tried solution is tabu",
+         0, 1e9},
         {"maxTries", Value(100), "neighbours drawn before accepting a tabu one anyway", 1, 100000},
     };
   }
   explicit TabuSearch(const OptimizerContext& c)
-      : space_(c.space), ranges_(ChangeRanges::from(c.settings)), adaptation_(StepAdaptation::from(c.settings)),
+      : space_(c.space), neighbourhood_(c.settings, c.space),
         reevaluation_(Reevaluation::from(c.settings)), batch_(static_cast<std::size_t>(c.settings.integer("batch"))),
         listsize_(static_cast<std::size_t>(c.settings.integer("listsize"))),
-        threshold_(c.settings.real("threshold")),
+        threshold_(c.settings.real("threshold")), radius_(c.settings.real("tabuRadius")),
         max_tries_(static_cast<int>(c.settings.integer("maxTries"))), random_(c.seed) {
     requireParameters(space_, "tabu");
     const Value& similarity = c.settings.at("similarity");
@@ -50,7 +56,7 @@ class TabuSearch final : public Optimizer {
       ParameterVector y;
       int tries = 0;
       do {
-        y = neighbour(space_, current_.x, ranges_, random_, adaptation_.factor);
+        y = neighbourhood_.draw(space_, current_.x, random_);
       } while (isTabu(y, batch) && ++tries < max_tries_);
       if (tries > 0) rejected_ += tries;
       batch.push_back(std::move(y));
@@ -59,22 +65,34 @@ class TabuSearch final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
-    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
+    if (reevaluation_.pending) {
+      if (reevaluation_.record(current_, fitness[0])) neighbourhood_.restore(current_.step_factor);
+      return;
+    }
     for (const auto& x : candidates) {
       tabu_.push_back(x);
       if (tabu_.size() > listsize_) tabu_.pop_front();
     }
-    climb(current_, started_, adaptation_, candidates, fitness);
+    climb(current_, started_, neighbourhood_, candidates, fitness);
   }
 
   std::string status() const override {
     return "current=" + describe(current_.fitness) + " tabu=" + std::to_string(tabu_.size()) +
            " rejected=" + std::to_string(rejected_) +
-           (adaptation_.enabled ? " step=" + describe(adaptation_.factor) : "");
+           (neighbourhood_.adapting() ? " step=" + describe(neighbourhood_.factor()) : "");
   }
 
  private:
   bool alike(const ParameterVector& a, const ParameterVector& b) const {
+    if (!neighbourhood_.thesis()) {
+      double squares = 0;
+      const double limit = radius_ * radius_;
+      for (std::size_t i = 0; i < a.size() && squares < limit; ++i) {
+        const double d = (a[i] - b[i]) / neighbourhood_.step(space_, i);
+        squares += d * d;
+      }
+      return squares < limit;
+    }
     if (sum_test_) {
       double sum = 0;
       for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - b[i]);
@@ -82,7 +100,7 @@ class TabuSearch final : public Optimizer {
     }
     for (std::size_t i = 0; i < a.size(); ++i)
       // Measured in the current step, so an adapted neighbourhood does not become all tabu.
-      if (std::abs(a[i] - b[i]) >= threshold_ * ranges_.scale(space_[i]) * adaptation_.factor) return false;
+      if (std::abs(a[i] - b[i]) >= threshold_ * neighbourhood_.step(space_, i)) return false;
     return true;
   }
   bool isTabu(const ParameterVector& y, const std::vector<ParameterVector>& batch) const {
@@ -94,11 +112,10 @@ class TabuSearch final : public Optimizer {
   }
 
   SearchSpace space_;
-  ChangeRanges ranges_;
-  StepAdaptation adaptation_;
+  Neighbourhood neighbourhood_;
   Reevaluation reevaluation_;
   std::size_t batch_, listsize_;
-  double threshold_;
+  double threshold_, radius_;
   int max_tries_;
   bool sum_test_ = false;
   Random random_;
@@ -110,5 +127,5 @@ class TabuSearch final : public Optimizer {
 
 }  // namespace
 
-SKILLFORGE_OPTIMIZER_PLUGIN(TabuSearch, "tabu", "1.0.0",
+SKILLFORGE_OPTIMIZER_PLUGIN(TabuSearch, "tabu", "1.1.0",
                             "Tabu Search (thesis): Hill Climbing Random that never retries a solution")

@@ -3,14 +3,14 @@
 
 // Semantic version of the SDK (docs/sdk.md says what each part promises).
 #define SKILLFORGE_SDK_VERSION_MAJOR 0
-#define SKILLFORGE_SDK_VERSION_MINOR 7
+#define SKILLFORGE_SDK_VERSION_MINOR 8
 #define SKILLFORGE_SDK_VERSION_PATCH 0
-#define SKILLFORGE_SDK_VERSION_STRING "0.7.0"
+#define SKILLFORGE_SDK_VERSION_STRING "0.8.0"
 
 // The ABI version changes whenever an interface's layout (a virtual function, a value type's
 // members) changes. The kernel refuses a plugin built against any other ABI version. It is part
 // of an exported symbol's name, so the check reads the symbol table without running plugin code.
-#define SKILLFORGE_ABI_VERSION 7
+#define SKILLFORGE_ABI_VERSION 8
 
 // Plugins and kernel exchange C++ objects (std::string, std::vector, exceptions), so they must
 // share the C++ standard library and its ABI. This tag names both; a mismatch is refused.
