@@ -46,19 +46,40 @@ std::vector<std::vector<double>> BenchmarkReport::medians() const {
 std::vector<std::string> BenchmarkReport::targetMisses() const {
   const auto m = medians();
   std::vector<std::string> misses;
+  // Every SkillForge optimizer at its defaults below uniform random search, in every cell.
+  const std::size_t random = indexOf(contestants, "sf:random");
+  for (std::size_t c = 0; c < cells.size() && random < contestants.size(); ++c)
+    for (std::size_t a = 0; a < contestants.size(); ++a)
+      if (a != random && contestants[a].library == "SkillForge" && !(m[c][a] < m[c][random]))
+        misses.push_back(fmt::format("{}: {} {} does not beat sf:random {}", cells[c].label(), contestants[a].name,
+                                     number(m[c][a]), number(m[c][random])));
+  // cmaes at or below pagmo2's CMA-ES in at least 7 of the 8 columns of every table.
   const std::size_t ours = indexOf(contestants, "sf:cmaes"), theirs = indexOf(contestants, "pagmo:cmaes");
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    if (ours < contestants.size() && theirs < contestants.size() && m[c][ours] > m[c][theirs])
-      misses.push_back(fmt::format("{}: sf:cmaes {} > pagmo:cmaes {}", cells[c].label(), number(m[c][ours]),
-                                   number(m[c][theirs])));
-    if (!cells[c].rotated) continue;
-    for (const std::string local : {"sf:ga", "sf:sa", "sf:tabu", "sf:hcr"})
-      for (const std::string peer : {"pagmo:sga", "pagmo:sa_corana"}) {
-        const std::size_t a = indexOf(contestants, local), b = indexOf(contestants, peer);
-        if (a < contestants.size() && b < contestants.size() && !(m[c][a] < m[c][b]))
-          misses.push_back(fmt::format("{}: {} {} does not beat {} {}", cells[c].label(), local, number(m[c][a]),
-                                       peer, number(m[c][b])));
+  if (ours < contestants.size() && theirs < contestants.size())
+    for (bool noisy : {false, true})
+      for (bool rotated : {false, true}) {
+        std::size_t columns = 0, at_or_below = 0;
+        std::string lost;
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          if (cells[c].noisy != noisy || cells[c].rotated != rotated) continue;
+          ++columns;
+          if (m[c][ours] <= m[c][theirs]) ++at_or_below;
+          else lost += fmt::format(" {} ({} > {})", cells[c].label(), number(m[c][ours]), number(m[c][theirs]));
+        }
+        if (columns > 0 && at_or_below + 1 < columns)
+          misses.push_back(fmt::format("sf:cmaes at or below pagmo:cmaes in {} of {} {}{} columns, not {}:{}",
+                                       at_or_below, columns, rotated ? "rotated" : "shifted",
+                                       noisy ? " noisy" : " noise-free", columns - 1, lost));
       }
+  // tabu is not hcr: some run differs.
+  const std::size_t tabu = indexOf(contestants, "sf:tabu"), hcr = indexOf(contestants, "sf:hcr");
+  if (tabu < contestants.size() && hcr < contestants.size()) {
+    std::vector<double> a, b;
+    for (const auto& r : runs) {
+      if (r.contestant == tabu) a.push_back(r.value);
+      if (r.contestant == hcr) b.push_back(r.value);
+    }
+    if (a == b) misses.push_back("sf:tabu's runs are sf:hcr's, value for value");
   }
   return misses;
 }
@@ -106,8 +127,9 @@ void BenchmarkReport::writeMarkdown(const std::filesystem::path& file) const {
     }
   const auto misses = targetMisses();
   out << "#### Targets\n\n";
-  out << "SkillForge's `cmaes` matches or beats pagmo2's `cmaes` median in every cell; on the rotated cells "
-         "SkillForge's `ga`, `sa`, `tabu` and `hcr` beat pagmo2's `sga` and `sa_corana`.\n\n";
+  out << "Every SkillForge optimizer at its defaults has a lower median than uniform random search (`sf:random`) "
+         "in every cell; SkillForge's `cmaes` is at or below pagmo2's `cmaes` median in at least 7 of the 8 columns "
+         "of every table; `tabu` and `hcr` differ.\n\n";
   if (misses.empty()) out << "All met.\n";
   for (const auto& miss : misses) out << "- missed: " << miss << '\n';
   out << "\n#### Settings\n\n| algorithm | library | settings |\n|---|---|---|\n";

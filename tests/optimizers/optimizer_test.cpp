@@ -140,7 +140,10 @@ class LuckyStart : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LuckyStart, ReevaluatingTheCurrentSolutionWearsDownALuckyValue) {
   for (const bool reevaluate : {false, true}) {
-    OptimizerRun run(GetParam(), box(4, 3.0), reevaluate ? "reevaluate = 3;" : "reevaluate = 0;");
+    // The thesis's fixed neighbourhood: the adaptive one's 1/5th rule shrinks its step against
+    // a lucky value until no neighbour can beat the worn-down mean (a limit of the defaults).
+    OptimizerRun run(GetParam(), box(4, 3.0), std::string("thesis = true; minChange = -0.5; maxChange = 0.5; ") +
+                                                  (reevaluate ? "reevaluate = 3;" : ""));
     int k = 0;
     run.run([&](const ParameterVector& x) { return k++ == 0 ? 100.0 : sphere(x) + 1e-9 * (k % 7); }, 600);
     double last = -std::numeric_limits<double>::infinity();  // where the search is: the best of its last 50

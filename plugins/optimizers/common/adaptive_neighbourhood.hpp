@@ -45,10 +45,6 @@ class Neighbourhood {
   bool adapting() const { return adaptation_.enabled; }
   double factor() const { return adaptation_.factor; }
   void record(bool improved) { adaptation_.record(improved); }
-  // Back to the step of an incumbent whose luck a re-evaluation showed (Incumbent::step_factor).
-  void restore(double factor) {
-    if (!thesis_) adaptation_.factor = factor;
-  }
 
   // Parameter i's step now: the unit a distance between solutions is measured in.
   double step(const SearchSpace& space, std::size_t i) const {

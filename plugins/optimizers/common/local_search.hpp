@@ -41,18 +41,15 @@ struct Reevaluation {
   }
   static constexpr int kDefaultEvery = 3;  // a quarter of a (1+1) search's evaluations, where it is noisy
 
-  // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean. True when
-  // the mean went down: the incumbent was luckier than it is good.
+  // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean.
   template <class Incumbent>
-  bool record(Incumbent& current, double f) {
+  void record(Incumbent& current, double f) {
     pending = false;
     if (f == current.fitness && current.evaluations == 1) {
       every = 0;  // the same value again: no noise to average out
-      return false;
+      return;
     }
-    const double before = current.fitness;
     current.addEvaluation(f);
-    return current.fitness < before;
   }
 
   // Makes the next ask() a re-evaluation (where re-evaluating is on).
@@ -71,10 +68,6 @@ struct Reevaluation {
 struct Incumbent : Scored {
   double sum = 0;
   int evaluations = 0;
-  // The adaptive step when it became current. Against a lucky value every neighbour fails, and
-  // the 1/5th rule shrinks the step for nothing; when a re-evaluation shows the luck, the step
-  // goes back to this (Neighbourhood::restore), or it would have collapsed before the luck wore off.
-  double step_factor = 1;
 
   void reset(ParameterVector at, double f) {
     x = std::move(at);
@@ -104,7 +97,6 @@ inline void climb(Incumbent& current, bool& started, Neighbourhood& adaptation,
   const bool improved = fitness[b] > current.fitness;
   if (!started || improved) current.reset(candidates[b], fitness[b]);
   if (started) adaptation.record(improved);
-  if (!started || improved) current.step_factor = adaptation.factor();
   started = true;
 }
 

@@ -48,10 +48,7 @@ class HillClimbing final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
-    if (reevaluation_.pending) {
-      reevaluation_.record(current_, fitness[0]);
-      return;
-    }
+    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
     if (!started_) {
       current_.reset(candidates[0], fitness[0]);
       started_ = true;

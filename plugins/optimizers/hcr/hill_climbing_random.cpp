@@ -30,10 +30,7 @@ class HillClimbingRandom final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
-    if (reevaluation_.pending) {
-      if (reevaluation_.record(current_, fitness[0])) neighbourhood_.restore(current_.step_factor);
-      return;
-    }
+    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
     climb(current_, started_, neighbourhood_, candidates, fitness);
   }
 

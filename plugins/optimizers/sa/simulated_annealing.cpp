@@ -44,7 +44,7 @@ class SimulatedAnnealing final : public Optimizer {
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
     const double f = fitness[0];
     if (reevaluation_.pending) {
-      if (reevaluation_.record(current_, f)) neighbourhood_.restore(current_.step_factor);
+      reevaluation_.record(current_, f);
       if (current_.x == best_.x) best_ = current_;  // restarts must not return to a lucky value, nor forget its evaluations
       return;
     }
@@ -61,13 +61,9 @@ class SimulatedAnnealing final : public Optimizer {
     const bool accept = change > 0 || std::isinf(current_.fitness) ||
                         (std::isfinite(change) && t > 0 && random_.uniform() < std::exp(change / t));
     neighbourhood_.record(change > 0);
-    if (accept) {
-      current_.reset(candidates[0], f);
-      current_.step_factor = neighbourhood_.factor();
-    }
+    if (accept) current_.reset(candidates[0], f);
     if (f > best_.fitness) {
       best_.reset(candidates[0], f);
-      best_.step_factor = neighbourhood_.factor();
       since_best_ = 0;
     } else if (++since_best_ >= restart_after_) {
       current_ = best_;

@@ -28,7 +28,7 @@ class TabuSearch final : public Optimizer {
          "\"normalized\": alike when every parameter differs by less than threshold x its step; "
          "\"sum\": the thesis's test, alike when the sum of the differences is under threshold"},
         {"threshold", Value(0.05), "with thesis = true: how close two solutions must be to count as the same", 0, 1e9},
-        {"tabuRadius", Value(0.5),
+        {"tabuRadius", Value(1.0),
          "without thesis: a neighbour closer than this many steps (Euclidean, in step units) to a tried solution is tabu",
          0, 1e9},
         {"maxTries", Value(100), "neighbours drawn before accepting a tabu one anyway", 1, 100000},
@@ -65,10 +65,7 @@ class TabuSearch final : public Optimizer {
   }
 
   void tell(const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) override {
-    if (reevaluation_.pending) {
-      if (reevaluation_.record(current_, fitness[0])) neighbourhood_.restore(current_.step_factor);
-      return;
-    }
+    if (reevaluation_.pending) return reevaluation_.record(current_, fitness[0]);
     for (const auto& x : candidates) {
       tabu_.push_back(x);
       if (tabu_.size() > listsize_) tabu_.pop_front();
