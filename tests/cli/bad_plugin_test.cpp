@@ -28,7 +28,7 @@ class BadPlugin : public ::testing::Test {
 
 TEST_F(BadPlugin, UnknownNameListsTheOnesThatExist) {
   const auto r = runSkillforge("check " + cfg(config("name = \"randm\";")));
-  expectOneLineError(r, 2, {"run.cfg:2: unknown optimizer 'randm'", "did you mean 'random'?", "available: cmaes, ga, hc, hcr, ", "random, sa, tabu; searched"});
+  expectOneLineError(r, 2, {"run.cfg:2: unknown optimizer 'randm'", "did you mean 'random'?", "available: cmaes, de, ga, hc, hcr, ", "random, sa, tabu; searched"});
 }
 
 TEST_F(BadPlugin, MissingFile) {

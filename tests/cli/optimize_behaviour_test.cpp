@@ -61,7 +61,9 @@ TEST(OptimizeBehaviour, AShortSideKickRunImprovesAndLeavesItsFiles) {
 // the official server refines what the embedded simulator found; `run --behaviour` runs it.
 TEST(OptimizeBehaviour, ASecondStageStartsFromTheFirstsBest) {
   const auto dir = testDir();
-  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 8;\n"));
+  // No re-evaluations: a lucky second evaluation of the start would be the run's best, and its
+  // best.xml the start again.
+  const auto config = writeConfig(dir, "side.cfg", sideKickConfig("nMax = 8;\nreevaluate = 0;\n"));
   ASSERT_EQ(runSkillforge("optimize '" + config + "' --out '" + (dir / "one").string() + "'").exit_code, 0);
   const fs::path best = dir / "one" / "best.xml";
   const auto two = runSkillforge("optimize '" + config + "' --behaviour '" + best.string() + "' --out '" +
@@ -336,7 +338,7 @@ TEST(OptimizeBehaviour, AnUnknownAlgorithmListsTheNames) {
   auto text = sideKickConfig("nMax = 3;\n");
   text.replace(text.find("\"hcr\""), 5, "\"hillclimb\"");
   const auto config = writeConfig(dir, "side.cfg", text);
-  expectOneLineError(runSkillforge("check '" + config + "'"), 2, {"unknown optimizer 'hillclimb'", "cmaes, ga, hc, hcr"});
+  expectOneLineError(runSkillforge("check '" + config + "'"), 2, {"unknown optimizer 'hillclimb'", "cmaes, de, ga, hc, hcr"});
 }
 
 TEST(OptimizeBehaviour, BadAlgorithmParametersNameTheLine) {
