@@ -32,6 +32,10 @@ target_compile_definitions(skillforge_bench_optimizers PRIVATE
 add_dependencies(skillforge_bench_optimizers skillforge_optimizer_random skillforge_optimizer_hc
                  skillforge_optimizer_hcr skillforge_optimizer_sa skillforge_optimizer_ga
                  skillforge_optimizer_tabu skillforge_optimizer_cmaes skillforge_optimizer_de)
+if(TARGET skillforge_optimizer_nlopt)  # the NLopt bridge plugin, beside NLopt called directly
+  add_dependencies(skillforge_bench_optimizers skillforge_optimizer_nlopt)
+  target_compile_definitions(skillforge_bench_optimizers PRIVATE SKILLFORGE_BENCH_WITH_NLOPT_PLUGIN)
+endif()
 if(Pagmo_FOUND)
   target_sources(skillforge_bench_optimizers PRIVATE optimizers/pagmo_contestants.cpp
                  ${PROJECT_SOURCE_DIR}/plugins/optimizers/pagmo/pagmo_algorithms.cpp)

@@ -25,6 +25,7 @@ add_subdirectory(optimizers/tabu)
 add_subdirectory(optimizers/cmaes)
 add_subdirectory(optimizers/de)
 add_subdirectory(optimizers/pagmo)  # optional: needs pagmo2
+add_subdirectory(optimizers/nlopt)  # optional: needs NLopt
 add_subdirectory(executors/common)
 add_subdirectory(executors/serial)
 add_subdirectory(executors/threads)

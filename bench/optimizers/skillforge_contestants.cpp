@@ -64,6 +64,9 @@ void runPlugin(const kernel::SelectedPlugin& plugin, const RunInput& in) {
 std::vector<Contestant> skillforgeContestants(const std::string& plugin_dir, const std::vector<std::string>& overrides) {
   std::vector<PluginSetup> setups = {{"random", {}}, {"hc", {}},   {"hcr", {}},  {"sa", {}},
                                      {"ga", {}},     {"tabu", {}}, {"cmaes", {}}, {"de", {}}};
+#ifdef SKILLFORGE_BENCH_WITH_NLOPT_PLUGIN
+  setups.push_back({"nlopt", {}});  // BOBYQA through the bridge: steps from the scale, restarts from the best
+#endif
   for (const std::string& o : overrides) {  // "sf:ALGORITHM.KEY=VALUE"
     const auto dot = o.find('.'), eq = o.find('=');
     if (o.rfind("sf:", 0) != 0 || dot == std::string::npos || eq == std::string::npos || eq < dot)

@@ -51,7 +51,9 @@ TEST_P(EveryOptimizer, TheSameSeedRepeatsTheRunExactly) {
   b.run(sphere, 300);
   other.run(sphere, 300);
   EXPECT_EQ(a.evaluated, b.evaluated);
-  if (c.name != "hc") EXPECT_NE(a.evaluated, other.evaluated);  // hc draws nothing at random
+  // hc and NLopt's local algorithms (all but crs2_lm) draw nothing at random.
+  const bool draws = c.name != "hc" && !(c.name == "nlopt" && c.variant != "crs2_lm");
+  if (draws) EXPECT_NE(a.evaluated, other.evaluated);
 }
 
 TEST_P(EveryOptimizer, SurvivesFailedEvaluations) {
@@ -88,6 +90,11 @@ std::vector<Case> everyOptimizer() {
       {"sa", "thesis = true; minChange = -0.5; maxChange = 0.5; temperature = 1.0; cool = 0.995; stepAdaptation = true;",
        3000, -1e-3, "thesis_adaptive"},
   };
+#ifdef SKILLFORGE_HAVE_NLOPT_PLUGIN  // the NLopt bridge, built where NLopt is installed
+  for (const auto& [algorithm, reach] : std::vector<std::pair<std::string, double>>{
+           {"bobyqa", -1e-8}, {"sbplx", -1e-6}, {"neldermead", -1e-3}, {"cobyla", -1e-4}, {"crs2_lm", -1.0}})
+    cases.push_back({"nlopt", "nloptAlgorithm = \"" + algorithm + "\";", 3000, reach, algorithm});
+#endif
 #ifdef SKILLFORGE_HAVE_PAGMO_PLUGIN  // the pagmo2 bridge, built where pagmo2 is installed
   struct PagmoCase {
     std::string algorithm;
@@ -130,6 +137,39 @@ TEST(PagmoBridge, CanBeDroppedMidRunWhilePagmoWaitsForAFitness) {
   run.optimizer->ask();  // pagmo's thread now waits for this point's fitness
   run.optimizer.reset();  // must return: the wait is cancelled and pagmo's thread joined
   SUCCEED();
+}
+#endif
+
+#ifdef SKILLFORGE_HAVE_NLOPT_PLUGIN
+TEST(NloptBridge, RejectsAnUnknownAlgorithmNamingTheAvailableOnes) {
+  try {
+    OptimizerRun("nlopt", box(2, 0), "nloptAlgorithm = \"bobyqua\";");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown nloptAlgorithm 'bobyqua' (available: bobyqa, cobyla"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(NloptBridge, CanBeDroppedMidRunWhileNloptWaitsForAValue) {
+  OptimizerRun run("nlopt", box(4, 1.0), "");
+  run.optimizer->ask();   // NLopt's thread now waits for this point's value
+  run.optimizer.reset();  // must return: the wait is cancelled and NLopt's thread joined
+  SUCCEED();
+}
+
+TEST(NloptBridge, ItsFirstStepIsTheScale) {
+  // BOBYQA's first points after the start move one coordinate by its initial step: sigma0 x scale.
+  SearchSpace space = box(3, 0.0, -10, 10);
+  for (auto& p : space) p.scale = 0.25;
+  OptimizerRun run("nlopt", space, "sigma0 = 2.0;");  // not the default
+  run.run(sphere, 4);
+  ASSERT_EQ(run.evaluated.size(), 4u);
+  for (std::size_t k = 1; k < 4; ++k) {
+    double moved = 0;
+    for (double v : run.evaluated[k].first) moved += std::abs(v);
+    EXPECT_NEAR(moved, 0.5, 1e-12) << k;
+  }
 }
 #endif
 

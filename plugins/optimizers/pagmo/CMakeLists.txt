@@ -7,4 +7,5 @@ endif()
 find_package(Threads REQUIRED)
 skillforge_add_plugin(pagmo KIND optimizer SOURCES pagmo_bridge.cpp pagmo_algorithms.cpp
                       LIBRARIES Pagmo::pagmo Threads::Threads)
+target_include_directories(${SKILLFORGE_LAST_PLUGIN_TARGET} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 set(SKILLFORGE_HAVE_PAGMO_PLUGIN TRUE PARENT_SCOPE)

@@ -9,7 +9,6 @@
 // restarts it on a fresh random population that keeps the best point found so far.
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -20,6 +19,7 @@
 
 #include <skillforge/skillforge.hpp>
 
+#include "library_turns.hpp"
 #include "pagmo_algorithms.hpp"
 
 namespace {
@@ -27,69 +27,6 @@ using namespace skillforge;
 using namespace skillforge::optimizers;
 
 constexpr double kFailedForPagmo = 1e300;
-
-// Thrown inside pagmo's evolve() to unwind it when the kernel is finished with the optimizer.
-struct Cancelled {};
-
-// The hand-over between pagmo's thread and the kernel's.
-class Turns {
- public:
-  // pagmo's thread: offer x, wait for its fitness.
-  double evaluate(const ParameterVector& x) {
-    std::unique_lock lock(mutex_);
-    if (cancelled_) throw Cancelled{};
-    request_ = x;
-    has_request_ = true;
-    changed_.notify_all();
-    changed_.wait(lock, [&] { return has_answer_ || cancelled_; });
-    if (cancelled_) throw Cancelled{};
-    has_answer_ = false;
-    ++evaluations_;
-    return answer_;
-  }
-  // pagmo's thread, on its way out.
-  void finish(std::exception_ptr error) {
-    std::lock_guard lock(mutex_);
-    error_ = error;
-    finished_ = true;
-    changed_.notify_all();
-  }
-
-  // The kernel's thread: wait until pagmo wants a point, or has stopped. Rethrows pagmo's error.
-  // Returns false when pagmo has nothing more to evaluate.
-  bool awaitRequest() {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return has_request_ || finished_; });
-    if (error_) std::rethrow_exception(error_);
-    return has_request_;
-  }
-  const ParameterVector& request() const { return request_; }
-  void answer(double pagmo_fitness) {
-    std::lock_guard lock(mutex_);
-    has_request_ = false;
-    answer_ = pagmo_fitness;
-    has_answer_ = true;
-    changed_.notify_all();
-  }
-  void cancel() {
-    std::lock_guard lock(mutex_);
-    cancelled_ = true;
-    changed_.notify_all();
-  }
-  std::size_t evaluations() const {
-    std::lock_guard lock(mutex_);
-    return evaluations_;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  ParameterVector request_;
-  double answer_ = 0;
-  bool has_request_ = false, has_answer_ = false, cancelled_ = false, finished_ = false;
-  std::exception_ptr error_;
-  std::size_t evaluations_ = 0;
-};
 
 // pagmo's user-defined problem: every fitness call goes to the kernel through Turns.
 struct BridgedProblem {
