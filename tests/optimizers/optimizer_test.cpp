@@ -132,6 +132,22 @@ TEST(PagmoBridge, RejectsAPopulationTooSmallForTheAlgorithm) {
   EXPECT_THROW(OptimizerRun("pagmo", box(2, 0), "pagmoAlgorithm = \"de\"; popSize = 3;"), InputError);
 }
 
+TEST(PagmoBridge, ItsFirstPopulationSpreadsAroundTheStartByTheScale) {
+  SearchSpace space = box(3, 0.0, -10, 10);
+  for (auto& p : space) p.scale = 0.01;
+  OptimizerRun near("pagmo", space, "pagmoAlgorithm = \"de\";"), anywhere("pagmo", space, "pagmoAlgorithm = \"de\"; sigma0 = 0.0;");
+  near.run(sphere, 20);  // the first population: the start and 19 around it
+  anywhere.run(sphere, 20);
+  double widest_near = 0, widest_anywhere = 0;
+  for (std::size_t k = 0; k < 20; ++k)
+    for (std::size_t i = 0; i < 3; ++i) {
+      widest_near = std::max(widest_near, std::abs(near.evaluated[k].first[i]));
+      widest_anywhere = std::max(widest_anywhere, std::abs(anywhere.evaluated[k].first[i]));
+    }
+  EXPECT_LT(widest_near, 0.06);      // within 6 sigma of the start
+  EXPECT_GT(widest_anywhere, 1.0);   // pagmo's own: uniform in [-10, 10]
+}
+
 TEST(PagmoBridge, CanBeDroppedMidRunWhilePagmoWaitsForAFitness) {
   OptimizerRun run("pagmo", box(4, 1.0), "pagmoAlgorithm = \"pso\";");
   run.optimizer->ask();  // pagmo's thread now waits for this point's fitness

@@ -6,7 +6,12 @@
 // pagmo minimizes and SkillForge maximizes, so pagmo sees -fitness; a failed experiment
 // (-infinity) is the worst finite value, which every pagmo algorithm can rank. When an algorithm
 // stops by its own criteria (CMA-ES converged, simulated annealing's schedule spent), the bridge
-// restarts it on a fresh random population that keeps the best point found so far.
+// restarts it on a fresh population that keeps the best point found so far.
+//
+// A population (the first, and each restart's) is the start (or the best) and points spread
+// around it by a Gaussian of sigma0 times each parameter's scale, its typical change: a
+// behaviour's bounds are far wider than the region where it still works (a kick drawn from its
+// joints' ranges falls). sigma0 = 0 draws them uniformly in the bounds, as pagmo does.
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -44,12 +49,16 @@ class PagmoBridge final : public Optimizer {
     return {
         {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + algorithmNames(" | ")},
         {"popSize", Value(0), "population size (0: the algorithm's default; 4 + 3 ln n for cmaes and xnes)", 0, 100000},
+        {"sigma0", Value(1.0),
+         "a population's spread around the start (or the best), in units of each parameter's scale (0: uniform in the bounds)",
+         0, 1e6},
         {"annealingEvaluations", Value(0),
          "sa_corana: evaluations one annealing schedule spends (0: pagmo's default, 200 x parameters)", 0, 1e12},
     };
   }
 
-  explicit PagmoBridge(const OptimizerContext& c) : space_(c.space), seed_(c.seed) {
+  explicit PagmoBridge(const OptimizerContext& c)
+      : space_(c.space), seed_(c.seed), sigma0_(c.settings.real("sigma0")), spread_(splitMix64(c.seed ^ 0x5eedULL)) {
     if (space_.empty()) throw InputError("pagmo needs at least one parameter to optimize");
     const Value& algorithm = c.settings.at("pagmoAlgorithm");
     info_ = findPagmoAlgorithm(algorithm.asString());
@@ -103,6 +112,14 @@ class PagmoBridge final : public Optimizer {
     return static_cast<unsigned>(splitMix64(seed_ + kSplitMix64Increment * (k + 1)) >> 32);
   }
 
+  // A new member of `pop` near `centre` (sigma0 > 0) or anywhere in the bounds. On pagmo's thread.
+  pagmo::vector_double around(const pagmo::population& pop, const pagmo::vector_double& centre) {
+    if (sigma0_ == 0) return pop.random_decision_vector();
+    ParameterVector x = centre;
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += spread_.normal(0, sigma0_ * typicalChange(space_[i]));
+    return clampToBounds(space_, x);
+  }
+
   // On pagmo's thread.
   void runPagmo() {
     try {
@@ -114,7 +131,7 @@ class PagmoBridge final : public Optimizer {
       const pagmo::problem problem(udp);
       pagmo::population pop(problem, 0u, pagmoSeed(0));
       pop.push_back(initialPoint(space_));  // the behaviour as given is the first point tried
-      while (pop.size() < population_) pop.push_back(pop.random_decision_vector());
+      while (pop.size() < population_) pop.push_back(around(pop, initialPoint(space_)));
       for (std::uint64_t run = 0;; ++run) {
         const std::size_t before = turns_.evaluations();
         pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1), space_.size(), annealing_evaluations_)
@@ -123,7 +140,7 @@ class PagmoBridge final : public Optimizer {
         // Converged or its schedule spent: restart around nothing but the best point found.
         pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
         fresh.push_back(pop.champion_x(), pop.champion_f());
-        while (fresh.size() < population_) fresh.push_back(fresh.random_decision_vector());
+        while (fresh.size() < population_) fresh.push_back(around(fresh, pop.champion_x()));
         pop = std::move(fresh);
         std::lock_guard lock(status_mutex_);
         ++restarts_;
@@ -140,6 +157,8 @@ class PagmoBridge final : public Optimizer {
 
   SearchSpace space_;
   std::uint64_t seed_;
+  double sigma0_;
+  Random spread_;  // draws the populations around a centre; only pagmo's thread uses it
   const PagmoAlgorithmInfo* info_ = nullptr;
   unsigned population_ = 0;
   std::size_t annealing_evaluations_ = 0;
