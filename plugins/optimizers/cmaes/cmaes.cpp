@@ -107,8 +107,8 @@ class Cmaes final : public Optimizer {
       best_fitness_ = fitness[mean_at];
       best_z_ = toZ(candidates[mean_at]);
     }
+    update(order);  // with this generation's weights; a population grown for noise starts with the next
     if (candidates.size() > mean_at + 1) measureNoise(fitness, fitness[mean_at] - fitness[mean_at + 1]);
-    update(order);
     history_.push_back(fitness[order[0]]);
     ++generation_;
     if (shouldRestart() && restarts_ < max_restarts_) {
