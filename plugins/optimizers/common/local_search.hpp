@@ -10,7 +10,7 @@
 
 #include <skillforge/skillforge.hpp>
 
-#include "neighbourhood.hpp"
+#include "adaptive_neighbourhood.hpp"
 
 namespace skillforge::optimizers {
 
@@ -30,11 +30,16 @@ struct Reevaluation {
   bool pending = false;
 
   static SettingsSchema schema() {
-    return {{"reevaluate", Value(0),
-             "every this many iterations, evaluate the current solution again and keep the mean (0: never)", 0,
-             1000000}};
+    return {{"reevaluate", Value(-1),
+             "every this many iterations, evaluate the current solution again and keep the mean "
+             "(0: never; -1: 3, or never with thesis = true)",
+             -1, 1000000}};
   }
-  static Reevaluation from(const Settings& s) { return {static_cast<int>(s.integer("reevaluate"))}; }
+  static Reevaluation from(const Settings& s) {
+    const auto every = static_cast<int>(s.integer("reevaluate"));
+    return {every >= 0 ? every : (s.flag("thesis") ? 0 : kDefaultEvery)};
+  }
+  static constexpr int kDefaultEvery = 3;  // a quarter of a (1+1) search's evaluations, where it is noisy
 
   // In tell(), for the re-evaluation asked for: folds it into the incumbent's mean.
   template <class Incumbent>
@@ -46,6 +51,9 @@ struct Reevaluation {
     }
     current.addEvaluation(f);
   }
+
+  // Makes the next ask() a re-evaluation (where re-evaluating is on).
+  void dueNow() { since = every; }
 
   // In ask(): true when this batch is the re-evaluation of the current solution.
   bool startIfDue() {
@@ -83,7 +91,7 @@ inline std::size_t bestIndex(const std::vector<double>& fitness) {
 
 // Hill climbing's move, hcr's and tabu's: to the best of the batch if it beats the current
 // solution (the first batch, the start, always); the step adaptation learns whether it did.
-inline void climb(Incumbent& current, bool& started, StepAdaptation& adaptation,
+inline void climb(Incumbent& current, bool& started, Neighbourhood& adaptation,
                   const std::vector<ParameterVector>& candidates, const std::vector<double>& fitness) {
   const std::size_t b = bestIndex(fitness);
   const bool improved = fitness[b] > current.fitness;

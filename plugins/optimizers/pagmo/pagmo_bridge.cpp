@@ -6,10 +6,14 @@
 // pagmo minimizes and SkillForge maximizes, so pagmo sees -fitness; a failed experiment
 // (-infinity) is the worst finite value, which every pagmo algorithm can rank. When an algorithm
 // stops by its own criteria (CMA-ES converged, simulated annealing's schedule spent), the bridge
-// restarts it on a fresh random population that keeps the best point found so far.
+// restarts it on a fresh population that keeps the best point found so far.
+//
+// A population (the first, and each restart's) is the start (or the best) and points spread
+// around it by a Gaussian of sigma0 times each parameter's scale, its typical change: a
+// behaviour's bounds are far wider than the region where it still works (a kick drawn from its
+// joints' ranges falls). sigma0 = 0 draws them uniformly in the bounds, as pagmo does.
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -20,6 +24,7 @@
 
 #include <skillforge/skillforge.hpp>
 
+#include "library_turns.hpp"
 #include "pagmo_algorithms.hpp"
 
 namespace {
@@ -27,69 +32,6 @@ using namespace skillforge;
 using namespace skillforge::optimizers;
 
 constexpr double kFailedForPagmo = 1e300;
-
-// Thrown inside pagmo's evolve() to unwind it when the kernel is finished with the optimizer.
-struct Cancelled {};
-
-// The hand-over between pagmo's thread and the kernel's.
-class Turns {
- public:
-  // pagmo's thread: offer x, wait for its fitness.
-  double evaluate(const ParameterVector& x) {
-    std::unique_lock lock(mutex_);
-    if (cancelled_) throw Cancelled{};
-    request_ = x;
-    has_request_ = true;
-    changed_.notify_all();
-    changed_.wait(lock, [&] { return has_answer_ || cancelled_; });
-    if (cancelled_) throw Cancelled{};
-    has_answer_ = false;
-    ++evaluations_;
-    return answer_;
-  }
-  // pagmo's thread, on its way out.
-  void finish(std::exception_ptr error) {
-    std::lock_guard lock(mutex_);
-    error_ = error;
-    finished_ = true;
-    changed_.notify_all();
-  }
-
-  // The kernel's thread: wait until pagmo wants a point, or has stopped. Rethrows pagmo's error.
-  // Returns false when pagmo has nothing more to evaluate.
-  bool awaitRequest() {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return has_request_ || finished_; });
-    if (error_) std::rethrow_exception(error_);
-    return has_request_;
-  }
-  const ParameterVector& request() const { return request_; }
-  void answer(double pagmo_fitness) {
-    std::lock_guard lock(mutex_);
-    has_request_ = false;
-    answer_ = pagmo_fitness;
-    has_answer_ = true;
-    changed_.notify_all();
-  }
-  void cancel() {
-    std::lock_guard lock(mutex_);
-    cancelled_ = true;
-    changed_.notify_all();
-  }
-  std::size_t evaluations() const {
-    std::lock_guard lock(mutex_);
-    return evaluations_;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  ParameterVector request_;
-  double answer_ = 0;
-  bool has_request_ = false, has_answer_ = false, cancelled_ = false, finished_ = false;
-  std::exception_ptr error_;
-  std::size_t evaluations_ = 0;
-};
 
 // pagmo's user-defined problem: every fitness call goes to the kernel through Turns.
 struct BridgedProblem {
@@ -107,12 +49,16 @@ class PagmoBridge final : public Optimizer {
     return {
         {"pagmoAlgorithm", Value("cmaes"), "which pagmo2 algorithm: " + algorithmNames(" | ")},
         {"popSize", Value(0), "population size (0: the algorithm's default; 4 + 3 ln n for cmaes and xnes)", 0, 100000},
+        {"sigma0", Value(1.0),
+         "a population's spread around the start (or the best), in units of each parameter's scale (0: uniform in the bounds)",
+         0, 1e6},
         {"annealingEvaluations", Value(0),
          "sa_corana: evaluations one annealing schedule spends (0: pagmo's default, 200 x parameters)", 0, 1e12},
     };
   }
 
-  explicit PagmoBridge(const OptimizerContext& c) : space_(c.space), seed_(c.seed) {
+  explicit PagmoBridge(const OptimizerContext& c)
+      : space_(c.space), seed_(c.seed), sigma0_(c.settings.real("sigma0")), spread_(splitMix64(c.seed ^ 0x5eedULL)) {
     if (space_.empty()) throw InputError("pagmo needs at least one parameter to optimize");
     const Value& algorithm = c.settings.at("pagmoAlgorithm");
     info_ = findPagmoAlgorithm(algorithm.asString());
@@ -166,6 +112,14 @@ class PagmoBridge final : public Optimizer {
     return static_cast<unsigned>(splitMix64(seed_ + kSplitMix64Increment * (k + 1)) >> 32);
   }
 
+  // A new member of `pop` near `centre` (sigma0 > 0) or anywhere in the bounds. On pagmo's thread.
+  pagmo::vector_double around(const pagmo::population& pop, const pagmo::vector_double& centre) {
+    if (sigma0_ == 0) return pop.random_decision_vector();
+    ParameterVector x = centre;
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += spread_.normal(0, sigma0_ * typicalChange(space_[i]));
+    return clampToBounds(space_, x);
+  }
+
   // On pagmo's thread.
   void runPagmo() {
     try {
@@ -177,7 +131,7 @@ class PagmoBridge final : public Optimizer {
       const pagmo::problem problem(udp);
       pagmo::population pop(problem, 0u, pagmoSeed(0));
       pop.push_back(initialPoint(space_));  // the behaviour as given is the first point tried
-      while (pop.size() < population_) pop.push_back(pop.random_decision_vector());
+      while (pop.size() < population_) pop.push_back(around(pop, initialPoint(space_)));
       for (std::uint64_t run = 0;; ++run) {
         const std::size_t before = turns_.evaluations();
         pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1), space_.size(), annealing_evaluations_)
@@ -186,7 +140,7 @@ class PagmoBridge final : public Optimizer {
         // Converged or its schedule spent: restart around nothing but the best point found.
         pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
         fresh.push_back(pop.champion_x(), pop.champion_f());
-        while (fresh.size() < population_) fresh.push_back(fresh.random_decision_vector());
+        while (fresh.size() < population_) fresh.push_back(around(fresh, pop.champion_x()));
         pop = std::move(fresh);
         std::lock_guard lock(status_mutex_);
         ++restarts_;
@@ -203,6 +157,8 @@ class PagmoBridge final : public Optimizer {
 
   SearchSpace space_;
   std::uint64_t seed_;
+  double sigma0_;
+  Random spread_;  // draws the populations around a centre; only pagmo's thread uses it
   const PagmoAlgorithmInfo* info_ = nullptr;
   unsigned population_ = 0;
   std::size_t annealing_evaluations_ = 0;
