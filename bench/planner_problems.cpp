@@ -3,7 +3,10 @@
 // solves each at its defaults (limits.maxExpansions = 100000, no wall-clock limit), and A*'s
 // cost is checked against a uniform-cost search on small problems of the same generator.
 //   ./build/bin/skillforge_bench_planner_problems [--problems 40] [--seed 1] [--clearance 0.3]
-//       [--max-distance 0 (anywhere on the field)] [--checks 6]
+//       [--max-distance 0 (anywhere on the field)] [--checks 6] [--lattice]
+// --lattice adds the lattice table's bound to the heuristic (PlanningSpec::lattice_table); the
+// set-up column is then mostly the tables' making (once per domain, tolerance and heading
+// offset in the process, so the first problems pay it).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,7 +27,7 @@ using namespace skillforge;
 using namespace skillforge::kernel;
 
 struct Row {
-  double ms;
+  double ms, setup_ms;
   std::size_t expansions;
   bool reached;
   SearchStop stop;
@@ -43,11 +46,13 @@ int main(int argc, char** argv) {
   unsigned problems = 40, seed = 1;
   unsigned checks = 6;
   double clearance = 0.3, max_distance = 0;
+  bool lattice = false;
   app.add_option("--problems", problems);
   app.add_option("--seed", seed);
   app.add_option("--clearance", clearance);
   app.add_option("--max-distance", max_distance, "goals at most this far from the start, m (0: anywhere on the field)");
   app.add_option("--checks", checks, "small problems on which A* is checked against uniform-cost search");
+  app.add_flag("--lattice", lattice, "the heuristic adds the lattice table's bound");
   CLI11_PARSE(app, argc, argv);
 
   PluginRegistry registry({std::filesystem::path(SKILLFORGE_PLUGIN_DIR)});
@@ -66,15 +71,18 @@ int main(int argc, char** argv) {
   std::printf("| # | domain | distance m | obstacles | A* ms | A* expansions | reached | ARA* ms | greedy ms | greedy/A* cost |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (unsigned i = 0; i < problems; ++i) {
-    const planning_problems::Generated g = planning_problems::generate(seed, i, clearance, max_distance);
+    planning_problems::Generated g = planning_problems::generate(seed, i, clearance, max_distance);
+    g.spec.lattice_table = lattice;
     const PlanningDomain& domain = domains.at(g.domain);
     std::map<std::string, SearchResult> results;
     for (std::size_t k = 0; k < searches.size(); ++k) {
+      const auto made = std::chrono::steady_clock::now();
       PlanningProblem problem(domain, g.spec);
+      const double setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - made).count();
       const auto t0 = std::chrono::steady_clock::now();
       results[searches[k]] = methods[k]->solve(problem, limits);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      rows[searches[k]].push_back({ms, results[searches[k]].expansions, results[searches[k]].reached_goal, results[searches[k]].stop});
+      rows[searches[k]].push_back({ms, setup_ms, results[searches[k]].expansions, results[searches[k]].reached_goal, results[searches[k]].stop});
     }
     const SearchResult& a = results["astar"];
     const double ratio = a.reached_goal && results["greedy"].reached_goal ? results["greedy"].cost / a.cost : 0;
@@ -83,24 +91,25 @@ int main(int argc, char** argv) {
                 g.spec.obstacles.size(), rows["astar"].back().ms, a.expansions, a.reached_goal ? "yes" : "no",
                 rows["arastar"].back().ms, rows["greedy"].back().ms, ratio);
   }
-  std::printf("\n| search | reached | cut off by the limit | unreachable | median ms | worst ms | median expansions | worst expansions |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| search | reached | cut off by the limit | unreachable | median ms | worst ms | median expansions | worst expansions | "
+              "median set-up ms | worst set-up ms |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : searches) {
-    std::vector<double> ms, expansions;
+    std::vector<double> ms, expansions, setup;
     int reached = 0, cut = 0, unreachable = 0;
     for (const Row& r : rows[name]) {
-      ms.push_back(r.ms), expansions.push_back(double(r.expansions)), reached += r.reached;
+      ms.push_back(r.ms), expansions.push_back(double(r.expansions)), setup.push_back(r.setup_ms), reached += r.reached;
       cut += r.stop == SearchStop::Expansions;
       unreachable += r.stop == SearchStop::Exhausted;
     }
-    std::printf("| %s | %d of %zu | %d | %d | %.3f | %.3f | %.0f | %.0f |\n", name.c_str(), reached, rows[name].size(), cut,
-                unreachable, median(ms),
-                *std::max_element(ms.begin(), ms.end()), median(expansions),
-                *std::max_element(expansions.begin(), expansions.end()));
+    std::printf("| %s | %d of %zu | %d | %d | %.3f | %.3f | %.0f | %.0f | %.3f | %.3f |\n", name.c_str(), reached, rows[name].size(),
+                cut, unreachable, median(ms), *std::max_element(ms.begin(), ms.end()), median(expansions),
+                *std::max_element(expansions.begin(), expansions.end()), median(setup), *std::max_element(setup.begin(), setup.end()));
   }
   // Exactness, on problems small enough for a search without a heuristic (as the tests do).
   for (unsigned i = 0; checked < static_cast<int>(checks) && i < 50 * checks; ++i) {
-    const planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);
+    planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);
+    g.spec.lattice_table = lattice;
     const auto check = planning_problems::compareWithUniformCost(domains.at(g.domain), g, *methods[0]);
     if (!check) continue;
     ++checked;

@@ -56,6 +56,7 @@ add_executable(skillforge_tests
   optimizers/optimizer_test.cpp
   planning/planning_test.cpp
   planning/planning_clearance_test.cpp
+  planning/planning_lattice_test.cpp
   simulation/nao_model_test.cpp
   simulation/simbody_bad_input_test.cpp
   simulation/simbody_determinism_test.cpp

@@ -1,6 +1,7 @@
 # Planning: domains, the planning problem, plan jobs, plan execution with replanning, and the
 # plan's pictures.
 skillforge_kernel_layer(planning
+  plan_lattice_table.cpp
   plan_execution.cpp
   plan_job.cpp
   plan_replay.cpp

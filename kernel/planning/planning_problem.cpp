@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "skillforge/error.hpp"
 
@@ -136,6 +138,21 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
     // With a switch cost the cost of what follows depends on the last action itself.
     follow_class_.push_back(spec.switch_cost_s > 0 ? last + 1 : it - classes.begin());
   }
+  if (spec.lattice_table && spec.heuristic == PlanHeuristic::Time && !spec.ball_goal) {
+    // Tolerances rounded up, so that adaptive ones share tables: a wider goal only lowers the
+    // table's costs, so it stays a lower bound.
+    const auto up = [](double v, double step) { return std::ceil(v / step - 1e-9) * step; };
+    LatticeTableSpec t;
+    t.domain = &domain;
+    t.position_tolerance_m = up(position_tolerance_m_, 0.025);
+    t.orientation_tolerance_deg = up(spec.orientation_tolerance_deg, 1.0);
+    const double gc = std::cos(spec.goal.theta_deg * kPi / 180), gs = std::sin(spec.goal.theta_deg * kPi / 180);
+    const double bx = spec.ball.x_m - spec.goal.x_m, by = spec.ball.y_m - spec.goal.y_m;
+    t.ball_x_m = bx * gc + by * gs, t.ball_y_m = -bx * gs + by * gc;
+    t.switch_cost_s = spec.switch_cost_s;
+    t.phi_deg = normalizeHeading(spec.start.theta_deg - spec.goal.theta_deg);
+    lattice_ = LatticeTable::get(t);
+  }
 }
 
 PlanningProblem::~PlanningProblem() {
@@ -231,7 +248,46 @@ double PlanningProblem::heuristic(StateId id) {
   double time_s = combined_moves_ ? std::max(walk_s, turn_s) : walk_s + turn_s;
   if (!combined_moves_ && !spec_.ball_goal && d > 0 && fastest_turn_deg_s_ > 0)
     time_s = std::max(time_s, walkAndTurnTime_s(s, d));
-  return normalizedCost(time_s, reference_time_s_);
+  double h = normalizedCost(time_s, reference_time_s_);
+  if (lattice_) h = std::max(h, normalizedCost(latticeBound_s(s), reference_time_s_));
+  return h;
+}
+
+// Near the goal, the table; further, the least over the regions where a plan first comes
+// near of walking there at the fastest speed, turning to some heading and the table's cost from
+// the region with it (plan_lattice_table.hpp).
+double PlanningProblem::latticeBound_s(const State& s) const {
+  const double gc = std::cos(spec_.goal.theta_deg * kPi / 180), gs = std::sin(spec_.goal.theta_deg * kPi / 180);
+  const double dx = s.agent.x_m - spec_.goal.x_m, dy = s.agent.y_m - spec_.goal.y_m;
+  const double x = dx * gc + dy * gs, y = -dx * gs + dy * gc;
+  const int m = lattice_->headingIndex(s.agent.theta_deg - spec_.goal.theta_deg);
+  double bound = lattice_->cost_s(x, y, m, lattice_->actionClass(s.last_action));
+  if (!std::isfinite(bound) || bound < 0) bound = 0;  // outside the table, or no way found in it
+  if (x * x + y * y > lattice_->entryRadius_m() * lattice_->entryRadius_m()) {
+    // In floats, a region at a time into an array, then the least: the loop vectorizes (the
+    // regions' radii are rounded up and the result taken a hundred-thousandth lower, so that
+    // float rounding never lifts the bound).
+    const std::size_t n = lattice_->entryX().size();
+    const float* rx = lattice_->entryX().data();
+    const float* ry = lattice_->entryY().data();
+    const float* rr = lattice_->entryRadius().data();
+    const float* costs = lattice_->entryCosts(m, lattice_->actionClass(s.last_action));
+    const float fx = static_cast<float>(x), fy = static_cast<float>(y), slowness = static_cast<float>(1 / lattice_->fastest_m_s());
+    float values[256];
+    double least = INFINITY;
+    for (std::size_t start = 0; start < n; start += 256) {
+      const std::size_t count = std::min<std::size_t>(256, n - start);
+      for (std::size_t g = 0; g < count; ++g) {
+        const float ex = fx - rx[start + g], ey = fy - ry[start + g];
+        const float walk = std::max(0.0f, std::sqrt(ex * ex + ey * ey) - rr[start + g]) * slowness;
+        values[g] = walk + costs[start + g];
+      }
+      for (std::size_t g = 0; g < count; ++g) least = std::min(least, static_cast<double>(values[g]));
+    }
+    least *= 1 - 1e-5;
+    if (std::isfinite(least)) bound = std::max(bound, least);
+  }
+  return bound;
 }
 
 // A plan walks with headings that bring it nearer the goal at some rate, and it must turn from

@@ -8,6 +8,9 @@
 #include <optional>
 #include <vector>
 
+#include <memory>
+
+#include "planning/plan_lattice_table.hpp"
 #include "planning/planning_domain.hpp"
 #include "skillforge/large_pages.hpp"
 #include "skillforge/search.hpp"
@@ -47,6 +50,9 @@ struct PlanningSpec {
   // may pay a little time for fewer of them. Never lowers a cost, so A*'s plans stay the cheapest.
   double switch_cost_s = 0;
   PlanHeuristic heuristic = PlanHeuristic::Time;
+  // With heuristic Time: also the lattice table's bound (plan_lattice_table.hpp), made once per
+  // process for each domain, tolerance and heading offset (0.05-0.5 s each), so off by default.
+  bool lattice_table = false;
   // State identity for the search: 0 = half the tolerances.
   double key_position_m = 0, key_orientation_deg = 0;
 };
@@ -96,6 +102,9 @@ class PlanningProblem final : public SearchProblem {
   bool allowed(const State& s, std::size_t action) const;
   // The distance still to cover: to the ball, the ball to its goal, then to the agent's goal.
   double stagedDistance(const State& s) const;
+  // The lattice table's part of the heuristic, seconds (0 without a table; tests check it).
+  double latticeBound_s(const State& s) const;
+  bool hasLatticeTable() const { return lattice_ != nullptr; }
   // Whether the move from `from` to `to` keeps obstacleClearance.
   bool keepsClear(const PlanPoint& from, const PlanPoint& to) const;
 
@@ -118,6 +127,9 @@ class PlanningProblem final : public SearchProblem {
   // differ only in a last action of the same class have the same future: one key.
   std::vector<std::int64_t> follow_class_;
   double start_distance_m_ = 1;
+  // The lattice's cost-to-go near the goal (heuristic Time; null when the domain has none).
+  std::shared_ptr<const LatticeTable> lattice_;
+
 };
 
 }  // namespace skillforge::kernel
