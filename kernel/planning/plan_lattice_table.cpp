@@ -282,13 +282,17 @@ std::shared_ptr<const LatticeTable> LatticeTable::Build::make(const LatticeTable
       excess[std::size_t(k) * n_actions + a] = std::max(0.0, step_cost(k, a) - std::hypot(act.dx_m, act.dy_m) / fastest);
     }
   const std::size_t regions = t.entry_.size(), states = std::size_t(H) * K;
+  std::vector<bool> entered_by_walk(std::size_t(K), false);
+  for (std::size_t a = 0; a < n_actions; ++a)
+    if (domain.actions[a].dx_m != 0 || domain.actions[a].dy_m != 0) entered_by_walk[std::size_t(t.class_of_last_[a + 1])] = true;
   t.entry_cost_.assign(states * regions, kInf);
   std::vector<double> d(states);
   for (std::size_t g = 0; g < regions; ++g) {
     using Item = std::pair<double, std::size_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     for (std::size_t v = 0; v < states; ++v) {
-      d[v] = entered[g][v];
+      // A plan enters by a walk (a turn does not move it): the class it enters with is a walk's.
+      d[v] = entered_by_walk[v % std::size_t(K)] ? entered[g][v] : INFINITY;
       if (std::isfinite(d[v])) queue.push({d[v], v});
     }
     while (!queue.empty()) {

@@ -18,7 +18,11 @@
 //   goal's tolerance) from the goal: the fastest walk needs that long, which is what an action
 //   leading out of the square costs beyond its own time.
 // - Obstacles, their penalties and the clearance only add cost, so leaving them out is a bound.
-// Far from the goal, the problem combines the table with the walk to it (plan_lattice_bound).
+// - Costs are counted in ticks of 5 ms, each action's rounded down, and read a millionth lower.
+// Beyond the square (PlanningProblem::latticeBound_s): a plan from there first comes within the
+// entry radius by a walk, at a cell of one of the entry regions; before it walks at least the
+// distance at the fastest walk, and its actions cost at least their excess over that (turns, a
+// Front that a turn or FrontF needs), from its heading and class to those it enters with.
 #pragma once
 
 #include <cstdint>
