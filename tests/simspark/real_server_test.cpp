@@ -168,6 +168,21 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
   EXPECT_EQ(server.running(), 0);
 }
 
+// The thesis's experiment 4 (7.3 m past two obstacles, domain II), noise off: the server's walks,
+// with the small turns, reach the goal without a fall (45.2 s, 85 behaviours, 15 replans), never
+// within 1 m of an obstacle's centre. One deterministic run of a chaotic walk: with beam noise it
+// reaches the goal in 9 of 12 runs (docs/walking.md).
+TEST(RealServer, ThePlanOfExperimentFourReachesTheGoalPastTheObstacles) {
+  REQUIRE_REAL_SERVER();
+  const Wrapper server(testDir());
+  const auto r = runSkillforge("plan " + shipped("plan_exp4_simspark.cfg") + " --execute --json" + server.option());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
+  EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
+  EXPECT_FALSE(e["fell"].get<bool>()) << e.dump();
+  EXPECT_GT(e["min_obstacle_distance_m"].get<double>(), 0.5) << e.dump();
+}
+
 // The server is killed with SIGKILL in the middle of the kick (the trace shows how far it got):
 // the simulator starts another, the experiment runs again from the start, and its result is
 // the undisturbed run's, exactly.
