@@ -153,7 +153,7 @@ TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
 // walks tuned for it and the domain calibrated there, keeping to the plan while on course
 // (replan = "deviation"): it reaches the goal without a fall (23.5 s, 41 behaviours, 9 replans). Not every
 // plan does yet: without noise experiments 1, 3, 4 and 5 reach the goal and 2 falls after 55.9 s;
-// with beam noise experiment 1 reached it in 6 of 6 runs on the server (docs/walking.md).
+// with beam noise experiment 1 reached it in 22 of 24 runs on the server (docs/walking.md).
 TEST(RealServer, APlanIsWalkedToTheGoal) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
@@ -171,7 +171,7 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
 // The thesis's experiment 4 (7.3 m past two obstacles, domain II), noise off: the server's walks,
 // with the small turns, reach the goal without a fall (45.2 s, 85 behaviours, 15 replans), never
 // within 1 m of an obstacle's centre. One deterministic run of a chaotic walk: with beam noise it
-// reaches the goal in 9 of 12 runs (docs/walking.md).
+// reaches the goal in 18 of 24 runs (docs/walking.md).
 TEST(RealServer, ThePlanOfExperimentFourReachesTheGoalPastTheObstacles) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
