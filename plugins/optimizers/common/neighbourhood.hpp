@@ -70,8 +70,10 @@ inline SettingsSchema operator+(SettingsSchema a, const SettingsSchema& b) {
   return a;
 }
 
-inline void requireParameters(const SearchSpace& space, const char* who) {
+// `space`, if it has a parameter (a member initializer can check it before what depends on it).
+inline const SearchSpace& requireParameters(const SearchSpace& space, const char* who) {
   if (space.empty()) throw InputError(std::string(who) + " needs at least one parameter to optimize");
+  return space;
 }
 
 }  // namespace skillforge::optimizers

@@ -11,14 +11,13 @@
 // before its budget; each start after the first is counted in the status.
 #include <algorithm>
 #include <cmath>
-#include <mutex>
-#include <thread>
 
 #include <nlopt.hpp>
 
 #include <skillforge/skillforge.hpp>
 
 #include "library_turns.hpp"
+#include "neighbourhood.hpp"
 
 namespace {
 using namespace skillforge;
@@ -53,105 +52,83 @@ class NloptBridge final : public Optimizer {
   }
 
   explicit NloptBridge(const OptimizerContext& c)
-      : space_(c.space), seed_(c.seed), sigma0_(c.settings.real("sigma0")), xtol_rel_(c.settings.real("xtolRel")) {
-    if (space_.empty()) throw InputError("nlopt needs at least one parameter to optimize");
-    const Value& algorithm = c.settings.at("nloptAlgorithm");
+      : space_(requireParameters(c.space, "nlopt")), seed_(c.seed), sigma0_(c.settings.real("sigma0")), xtol_rel_(c.settings.real("xtolRel")),
+        algorithm_(algorithmOf(c.settings.at("nloptAlgorithm"))),
+        library_(std::string("NLopt's ") + algorithm_.name, kFailedForNlopt) {
+    if (algorithm_.id == nlopt::LN_BOBYQA && space_.size() < 2)
+      throw InputError(c.settings.at("nloptAlgorithm").where.describe() +
+                       ": NLopt's bobyqa needs at least 2 parameters; use sbplx");
+  }
+
+  std::vector<ParameterVector> ask() override {
+    return {library_.ask(space_, [this](Turns& turns) { runNlopt(turns); })};
+  }
+  void tell(const std::vector<ParameterVector>&, const std::vector<double>& fitness) override { library_.tell(fitness[0]); }
+  bool done() const override { return library_.done(); }
+
+  std::string status() const override {
+    return std::string("nlopt=") + algorithm_.name + " restarts=" + std::to_string(library_.restarts());
+  }
+
+ private:
+  static NloptAlgorithm algorithmOf(const Value& algorithm) {
     const auto* found = std::find_if(std::begin(kAlgorithms), std::end(kAlgorithms),
                                      [&](const NloptAlgorithm& a) { return algorithm.asString() == a.name; });
     if (found == std::end(kAlgorithms))
       throw InputError(algorithm.where.describe() + ": unknown nloptAlgorithm '" + algorithm.asString() +
                        "' (available: " + algorithmNames(", ") + ")");
-    algorithm_ = *found;
-    if (algorithm_.id == nlopt::LN_BOBYQA && space_.size() < 2)
-      throw InputError(algorithm.where.describe() + ": NLopt's bobyqa needs at least 2 parameters; use sbplx");
+    return *found;
   }
 
-  ~NloptBridge() override {
-    turns_.cancel();
-    if (worker_.joinable()) worker_.join();
-  }
-
-  std::vector<ParameterVector> ask() override {
-    if (!worker_.joinable()) worker_ = std::thread([this] { runNlopt(); });
-    if (!turns_.awaitRequest()) throw RuntimeError(std::string("NLopt's ") + algorithm_.name + " stopped and cannot restart");
-    return {clampToBounds(space_, turns_.request())};
-  }
-
-  void tell(const std::vector<ParameterVector>&, const std::vector<double>& fitness) override {
-    const double f = fitness[0];
-    turns_.answer(std::isfinite(f) ? -f : kFailedForNlopt);
-  }
-
-  bool done() const override { return worker_.joinable() && !turns_.awaitRequest(); }
-
-  std::string status() const override {
-    std::lock_guard lock(status_mutex_);
-    return std::string("nlopt=") + algorithm_.name + " restarts=" + std::to_string(restarts_);
-  }
-
- private:
   static double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
     return static_cast<Turns*>(data)->evaluate(x);
   }
 
   // On NLopt's thread.
-  void runNlopt() {
-    try {
-      std::vector<double> lower, upper, step;
-      for (const auto& p : space_) {
-        lower.push_back(p.lower);
-        upper.push_back(p.upper);
-        step.push_back(sigma0_ * typicalChange(p));
+  void runNlopt(Turns& turns) {
+    std::vector<double> lower, upper, step;
+    for (const auto& p : space_) {
+      lower.push_back(p.lower);
+      upper.push_back(p.upper);
+      step.push_back(sigma0_ * typicalChange(p));
+    }
+    std::vector<double> x = initialPoint(space_), best = x;
+    double best_f = HUGE_VAL;
+    for (std::uint64_t run = 0;; ++run) {
+      nlopt::opt opt(algorithm_.id, static_cast<unsigned>(space_.size()));
+      opt.set_lower_bounds(lower);
+      opt.set_upper_bounds(upper);
+      opt.set_initial_step(step);
+      opt.set_xtol_rel(xtol_rel_);
+      opt.set_min_objective(objective, &turns);
+      nlopt::srand(splitMix64(seed_ + kSplitMix64Increment * (run + 1)));  // crs2_lm draws
+      const std::size_t before = turns.evaluations();
+      double f = HUGE_VAL;
+      try {
+        opt.optimize(x, f);
+      } catch (const nlopt::roundoff_limited&) {
+        // as far as it can go: start again below
+      } catch (const std::runtime_error&) {
+        // Cancelled, thrown from the objective, reaches here as NLopt's "nlopt failure"
+        if (!turns.cancelled()) throw;
       }
-      std::vector<double> x = initialPoint(space_), best = x;
-      double best_f = HUGE_VAL;
-      for (std::uint64_t run = 0;; ++run) {
-        nlopt::opt opt(algorithm_.id, static_cast<unsigned>(space_.size()));
-        opt.set_lower_bounds(lower);
-        opt.set_upper_bounds(upper);
-        opt.set_initial_step(step);
-        opt.set_xtol_rel(xtol_rel_);
-        opt.set_min_objective(objective, &turns_);
-        nlopt::srand(splitMix64(seed_ + kSplitMix64Increment * (run + 1)));  // crs2_lm draws
-        const std::size_t before = turns_.evaluations();
-        double f = HUGE_VAL;
-        try {
-          opt.optimize(x, f);
-        } catch (const nlopt::roundoff_limited&) {
-          // as far as it can go: start again below
-        } catch (const std::runtime_error&) {
-          // Cancelled, thrown from the objective, reaches here as NLopt's "nlopt failure"
-          if (!turns_.cancelled()) throw;
-        }
-        if (turns_.cancelled()) throw Cancelled{};
-        f = opt.last_optimum_value();
-        if (turns_.evaluations() == before) break;  // NLopt would not start: never spin
-        if (f < best_f) {
-          best_f = f;
-          best = x;
-        }
-        x = best;  // again from the best, with the first step
-        std::lock_guard lock(status_mutex_);
-        ++restarts_;
+      if (turns.cancelled()) throw Cancelled{};
+      f = opt.last_optimum_value();
+      if (turns.evaluations() == before) break;  // NLopt would not start: never spin
+      if (f < best_f) {
+        best_f = f;
+        best = x;
       }
-      turns_.finish(nullptr);
-    } catch (const Cancelled&) {
-      turns_.finish(nullptr);
-    } catch (const std::invalid_argument& e) {
-      turns_.finish(std::make_exception_ptr(InputError(std::string("NLopt's ") + algorithm_.name + ": " + e.what())));
-    } catch (...) {
-      turns_.finish(std::current_exception());
+      x = best;  // again from the best, with the first step
+      library_.countRestart();
     }
   }
 
   SearchSpace space_;
   std::uint64_t seed_;
   double sigma0_, xtol_rel_;
-  NloptAlgorithm algorithm_{};
-  mutable Turns turns_;
-  std::thread worker_;
-  mutable std::mutex status_mutex_;
-  int restarts_ = 0;
+  NloptAlgorithm algorithm_;
+  LibraryThread library_;  // last: its thread reads the members above
 };
 
 }  // namespace

@@ -14,9 +14,6 @@
 // joints' ranges falls). sigma0 = 0 draws them uniformly in the bounds, as pagmo does.
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include <pagmo/algorithm.hpp>
 #include <pagmo/population.hpp>
@@ -25,6 +22,7 @@
 #include <skillforge/skillforge.hpp>
 
 #include "library_turns.hpp"
+#include "neighbourhood.hpp"
 #include "pagmo_algorithms.hpp"
 
 namespace {
@@ -58,13 +56,9 @@ class PagmoBridge final : public Optimizer {
   }
 
   explicit PagmoBridge(const OptimizerContext& c)
-      : space_(c.space), seed_(c.seed), sigma0_(c.settings.real("sigma0")), spread_(splitMix64(c.seed ^ 0x5eedULL)) {
-    if (space_.empty()) throw InputError("pagmo needs at least one parameter to optimize");
-    const Value& algorithm = c.settings.at("pagmoAlgorithm");
-    info_ = findPagmoAlgorithm(algorithm.asString());
-    if (info_ == nullptr)
-      throw InputError(algorithm.where.describe() + ": unknown pagmoAlgorithm '" + algorithm.asString() +
-                       "' (available: " + algorithmNames(", ") + ")");
+      : space_(requireParameters(c.space, "pagmo")), seed_(c.seed), sigma0_(c.settings.real("sigma0")),
+        spread_(splitMix64(c.seed ^ 0x5eedULL)), info_(algorithmOf(c.settings.at("pagmoAlgorithm"))),
+        library_("pagmo's " + info_->name, kFailedForPagmo) {
     annealing_evaluations_ = static_cast<std::size_t>(c.settings.integer("annealingEvaluations"));
     const Value& pop = c.settings.at("popSize");
     population_ = static_cast<unsigned>(pop.asInt());
@@ -77,30 +71,25 @@ class PagmoBridge final : public Optimizer {
                        std::to_string(info_->min_population) + ", not " + std::to_string(population_));
   }
 
-  ~PagmoBridge() override {
-    turns_.cancel();
-    if (worker_.joinable()) worker_.join();
-  }
-
   std::vector<ParameterVector> ask() override {
-    if (!worker_.joinable()) worker_ = std::thread([this] { runPagmo(); });
-    if (!turns_.awaitRequest()) throw RuntimeError("pagmo's " + info_->name + " stopped and cannot restart");
-    return {clampToBounds(space_, turns_.request())};
+    return {library_.ask(space_, [this](Turns& turns) { runPagmo(turns); })};
   }
-
-  void tell(const std::vector<ParameterVector>&, const std::vector<double>& fitness) override {
-    const double f = fitness[0];
-    turns_.answer(std::isfinite(f) ? -f : kFailedForPagmo);
-  }
-
-  bool done() const override { return worker_.joinable() && !turns_.awaitRequest(); }
+  void tell(const std::vector<ParameterVector>&, const std::vector<double>& fitness) override { library_.tell(fitness[0]); }
+  bool done() const override { return library_.done(); }
 
   std::string status() const override {
-    std::lock_guard lock(status_mutex_);
-    return "pagmo=" + info_->name + " restarts=" + std::to_string(restarts_);
+    return "pagmo=" + info_->name + " restarts=" + std::to_string(library_.restarts());
   }
 
  private:
+  static const PagmoAlgorithmInfo* algorithmOf(const Value& algorithm) {
+    const PagmoAlgorithmInfo* info = findPagmoAlgorithm(algorithm.asString());
+    if (info == nullptr)
+      throw InputError(algorithm.where.describe() + ": unknown pagmoAlgorithm '" + algorithm.asString() +
+                       "' (available: " + algorithmNames(", ") + ")");
+    return info;
+  }
+
   static std::string algorithmNames(const std::string& separator) {
     std::string names;
     for (const auto& a : pagmoAlgorithms()) names += (names.empty() ? "" : separator) + a.name;
@@ -121,37 +110,27 @@ class PagmoBridge final : public Optimizer {
   }
 
   // On pagmo's thread.
-  void runPagmo() {
-    try {
-      BridgedProblem udp{&turns_, {}, {}};
-      for (const auto& p : space_) {
-        udp.lower.push_back(p.lower);
-        udp.upper.push_back(p.upper);
-      }
-      const pagmo::problem problem(udp);
-      pagmo::population pop(problem, 0u, pagmoSeed(0));
-      pop.push_back(initialPoint(space_));  // the behaviour as given is the first point tried
-      while (pop.size() < population_) pop.push_back(around(pop, initialPoint(space_)));
-      for (std::uint64_t run = 0;; ++run) {
-        const std::size_t before = turns_.evaluations();
-        pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1), space_.size(), annealing_evaluations_)
-                  .evolve(pop);
-        if (turns_.evaluations() == before && run > 0) break;  // a fresh population made no progress either
-        // Converged or its schedule spent: restart around nothing but the best point found.
-        pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
-        fresh.push_back(pop.champion_x(), pop.champion_f());
-        while (fresh.size() < population_) fresh.push_back(around(fresh, pop.champion_x()));
-        pop = std::move(fresh);
-        std::lock_guard lock(status_mutex_);
-        ++restarts_;
-      }
-      turns_.finish(nullptr);
-    } catch (const Cancelled&) {
-      turns_.finish(nullptr);
-    } catch (const std::invalid_argument& e) {
-      turns_.finish(std::make_exception_ptr(InputError("pagmo's " + info_->name + ": " + e.what())));
-    } catch (...) {
-      turns_.finish(std::current_exception());
+  void runPagmo(Turns& turns) {
+    BridgedProblem udp{&turns, {}, {}};
+    for (const auto& p : space_) {
+      udp.lower.push_back(p.lower);
+      udp.upper.push_back(p.upper);
+    }
+    const pagmo::problem problem(udp);
+    pagmo::population pop(problem, 0u, pagmoSeed(0));
+    pop.push_back(initialPoint(space_));  // the behaviour as given is the first point tried
+    while (pop.size() < population_) pop.push_back(around(pop, initialPoint(space_)));
+    for (std::uint64_t run = 0;; ++run) {
+      const std::size_t before = turns.evaluations();
+      pop = makePagmoAlgorithm(info_->name, pagmoSeed(2 * run + 1), space_.size(), annealing_evaluations_)
+                .evolve(pop);
+      if (turns.evaluations() == before && run > 0) break;  // a fresh population made no progress either
+      // Converged or its schedule spent: restart around nothing but the best point found.
+      pagmo::population fresh(problem, 0u, pagmoSeed(2 * run + 2));
+      fresh.push_back(pop.champion_x(), pop.champion_f());
+      while (fresh.size() < population_) fresh.push_back(around(fresh, pop.champion_x()));
+      pop = std::move(fresh);
+      library_.countRestart();
     }
   }
 
@@ -159,13 +138,10 @@ class PagmoBridge final : public Optimizer {
   std::uint64_t seed_;
   double sigma0_;
   Random spread_;  // draws the populations around a centre; only pagmo's thread uses it
-  const PagmoAlgorithmInfo* info_ = nullptr;
+  const PagmoAlgorithmInfo* info_;
   unsigned population_ = 0;
   std::size_t annealing_evaluations_ = 0;
-  mutable Turns turns_;
-  std::thread worker_;
-  mutable std::mutex status_mutex_;
-  int restarts_ = 0;
+  LibraryThread library_;  // last: its thread reads the members above
 };
 
 }  // namespace
