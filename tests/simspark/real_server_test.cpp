@@ -82,6 +82,12 @@ nlohmann::json firstExperiment(const CommandResult& r) {
   return all.at(0);
 }
 
+// What `plan --execute --json` reports of the execution (parsing fails the test if it failed).
+nlohmann::json planExecution(const CommandResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  return nlohmann::json::parse(r.out).at("execution");
+}
+
 TEST(RealServer, ARunStartsOneServerLeavesNoneAndRecordsEveryBody) {
   REQUIRE_REAL_SERVER();
   const auto dir = testDir();
@@ -157,9 +163,8 @@ TEST(RealServer, TheFastWalkStandsItsTwentyCycles) {
 TEST(RealServer, APlanIsWalkedToTheGoal) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
-  const auto r = runSkillforge("plan " + shipped("plan_exp1_simspark.cfg") + " --execute --json" + server.option());
-  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
+  const nlohmann::json e =
+      planExecution(runSkillforge("plan " + shipped("plan_exp1_simspark.cfg") + " --execute --json" + server.option()));
   EXPECT_GE(e["behaviours"].get<int>(), 10) << e.dump();
   EXPECT_LT(e["replans"].get<int>(), e["behaviours"].get<int>() - 1) << e.dump();  // it kept to a plan a while
   EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
@@ -175,9 +180,8 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
 TEST(RealServer, ThePlanOfExperimentFourReachesTheGoalPastTheObstacles) {
   REQUIRE_REAL_SERVER();
   const Wrapper server(testDir());
-  const auto r = runSkillforge("plan " + shipped("plan_exp4_simspark.cfg") + " --execute --json" + server.option());
-  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
+  const nlohmann::json e =
+      planExecution(runSkillforge("plan " + shipped("plan_exp4_simspark.cfg") + " --execute --json" + server.option()));
   EXPECT_TRUE(e["reached_goal"].get<bool>()) << e.dump();
   EXPECT_FALSE(e["fell"].get<bool>()) << e.dump();
   EXPECT_GT(e["min_obstacle_distance_m"].get<double>(), 0.5) << e.dump();
