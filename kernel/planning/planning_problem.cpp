@@ -144,9 +144,9 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
     t.domain = &domain;
     t.position_tolerance_m = up(position_tolerance_m_, 0.025);
     t.orientation_tolerance_deg = up(spec.orientation_tolerance_deg, 1.0);
-    const double gc = std::cos(spec.goal.theta_deg * kPi / 180), gs = std::sin(spec.goal.theta_deg * kPi / 180);
+    goal_cos_ = std::cos(spec.goal.theta_deg * kPi / 180), goal_sin_ = std::sin(spec.goal.theta_deg * kPi / 180);
     const double bx = spec.ball.x_m - spec.goal.x_m, by = spec.ball.y_m - spec.goal.y_m;
-    t.ball_x_m = bx * gc + by * gs, t.ball_y_m = -bx * gs + by * gc;
+    t.ball_x_m = bx * goal_cos_ + by * goal_sin_, t.ball_y_m = -bx * goal_sin_ + by * goal_cos_;
     t.switch_cost_s = spec.switch_cost_s;
     t.phi_deg = normalizeHeading(spec.start.theta_deg - spec.goal.theta_deg);
     lattice_ = LatticeTable::get(t);
@@ -255,9 +255,8 @@ double PlanningProblem::heuristic(StateId id) {
 // near of walking there at the fastest speed, turning to some heading and the table's cost from
 // the region with it (plan_lattice_table.hpp).
 double PlanningProblem::latticeBound_s(const State& s) const {
-  const double gc = std::cos(spec_.goal.theta_deg * kPi / 180), gs = std::sin(spec_.goal.theta_deg * kPi / 180);
   const double dx = s.agent.x_m - spec_.goal.x_m, dy = s.agent.y_m - spec_.goal.y_m;
-  const double x = dx * gc + dy * gs, y = -dx * gs + dy * gc;
+  const double x = dx * goal_cos_ + dy * goal_sin_, y = -dx * goal_sin_ + dy * goal_cos_;
   const int m = lattice_->headingIndex(s.agent.theta_deg - spec_.goal.theta_deg);
   double bound = lattice_->cost_s(x, y, m, lattice_->actionClass(s.last_action));
   if (!std::isfinite(bound) || bound < 0) bound = 0;  // outside the table, or no way found in it

@@ -5,10 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
-
-#include <memory>
 
 #include "planning/plan_lattice_table.hpp"
 #include "planning/planning_domain.hpp"
@@ -127,9 +126,10 @@ class PlanningProblem final : public SearchProblem {
   // differ only in a last action of the same class have the same future: one key.
   std::vector<std::int64_t> follow_class_;
   double start_distance_m_ = 1;
-  // The lattice's cost-to-go near the goal (heuristic Time; null when the domain has none).
+  // The lattice's cost-to-go near the goal (heuristic Time; null when the domain has none), and
+  // the goal's heading as the rotation into its frame, where the table is.
   std::shared_ptr<const LatticeTable> lattice_;
-
+  double goal_cos_ = 1, goal_sin_ = 0;
 };
 
 }  // namespace skillforge::kernel
