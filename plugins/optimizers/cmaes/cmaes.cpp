@@ -62,7 +62,7 @@ class Cmaes final : public Optimizer {
     origin_ = initialPoint(space_);
     const bool thesis = c.settings.flag("thesis");
     evaluate_mean_ = !thesis;
-    for (const auto& p : space_) scale_.push_back(thesis ? ranges_.scale(p) : typicalChange(p));
+    scale_ = stepScales(space_, thesis, ranges_);
     best_z_ = VectorXd::Zero(n_);
     startRun(best_z_);
   }

@@ -36,9 +36,8 @@ class Neighbourhood {
   }
   Neighbourhood(const Settings& s, const SearchSpace& space)
       : thesis_(s.flag("thesis")), ranges_(ChangeRanges::from(s)), adaptation_(StepAdaptation::from(s)),
-        coordinates_(s.real("coordinates")) {
+        coordinates_(s.real("coordinates")), scale_(stepScales(space, thesis_, ranges_)) {
     if (!thesis_) adaptation_.enabled = true;  // the adaptive neighbourhood always adapts
-    for (const auto& p : space) scale_.push_back(typicalChange(p));
   }
 
   bool thesis() const { return thesis_; }
@@ -47,8 +46,8 @@ class Neighbourhood {
   void record(bool improved) { adaptation_.record(improved); }
 
   // Parameter i's step now: the unit a distance between solutions is measured in.
-  double step(const SearchSpace& space, std::size_t i) const {
-    return (thesis_ ? ranges_.scale(space[i]) : scale_[i]) * adaptation_.factor;
+  double step(std::size_t i) const {
+    return scale_[i] * adaptation_.factor;
   }
 
   ParameterVector draw(const SearchSpace& space, const ParameterVector& x, Random& random) const {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <skillforge/skillforge.hpp>
 
@@ -35,6 +36,15 @@ struct ChangeRanges {
   // A parameter's natural step: half its change range. Distances are measured in these.
   double scale(const ParameterSpec& p) const { return 0.5 * (upper(p) - lower(p)); }
 };
+
+// Each parameter's unit of step: with `thesis`, half its change range (the thesis's setting),
+// otherwise its typical change (the search space's scale).
+inline std::vector<double> stepScales(const SearchSpace& space, bool thesis, const ChangeRanges& ranges) {
+  std::vector<double> scales;
+  scales.reserve(space.size());
+  for (const auto& p : space) scales.push_back(thesis ? ranges.scale(p) : typicalChange(p));
+  return scales;
+}
 
 // Optional, beyond the thesis: the 1/5th success rule (Rechenberg) on the change ranges. After
 // an improving move they grow by e^(1/3), after any other move they shrink by e^(-1/12): they

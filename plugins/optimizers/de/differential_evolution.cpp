@@ -43,8 +43,7 @@ class DifferentialEvolution final : public Optimizer {
       : space_(c.space), pop_size_(static_cast<std::size_t>(c.settings.integer("popSize"))),
         spread_(c.settings.real("sigma0")), p_best_(c.settings.real("pBest")), random_(c.seed) {
     requireParameters(space_, "de");
-    const ChangeRanges ranges = ChangeRanges::from(c.settings);
-    for (const auto& p : space_) scale_.push_back(c.settings.flag("thesis") ? ranges.scale(p) : typicalChange(p));
+    scale_ = stepScales(space_, c.settings.flag("thesis"), ChangeRanges::from(c.settings));
     members_.resize(pop_size_);
     for (auto& m : members_) {
       m.f = c.settings.real("F");

@@ -85,7 +85,7 @@ class TabuSearch final : public Optimizer {
       double squares = 0;
       const double limit = radius_ * radius_;
       for (std::size_t i = 0; i < a.size() && squares < limit; ++i) {
-        const double d = (a[i] - b[i]) / neighbourhood_.step(space_, i);
+        const double d = (a[i] - b[i]) / neighbourhood_.step(i);
         squares += d * d;
       }
       return squares < limit;
@@ -97,7 +97,7 @@ class TabuSearch final : public Optimizer {
     }
     for (std::size_t i = 0; i < a.size(); ++i)
       // Measured in the current step, so an adapted neighbourhood does not become all tabu.
-      if (std::abs(a[i] - b[i]) >= threshold_ * neighbourhood_.step(space_, i)) return false;
+      if (std::abs(a[i] - b[i]) >= threshold_ * neighbourhood_.step(i)) return false;
     return true;
   }
   bool isTabu(const ParameterVector& y, const std::vector<ParameterVector>& batch) const {
