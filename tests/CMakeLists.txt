@@ -63,6 +63,7 @@ add_executable(skillforge_tests
   simulation/simbody_physics_test.cpp
   simulation/fidelity_test.cpp
   simulation/server_recordings_test.cpp
+  simulation/server_noisy_runs_test.cpp
   simspark/protocol_test.cpp
   simspark/simspark_backend_test.cpp
   simspark/real_server_test.cpp)

@@ -1,6 +1,6 @@
-// skillforge fidelity [--simulator CONFIG] [--captures DIR] [--recordings DIR] [--out DIR] [--json]:
-// replay the official server's captures on a simulator, run its recordings' configs there, and
-// report how closely it follows the server.
+// skillforge fidelity [--simulator CONFIG] [--captures DIR] [--recordings DIR] [--noisy-runs DIR]
+// [--out DIR] [--json]: replay the official server's captures on a simulator, run its recordings'
+// configs there, and its noisy runs' as often, and report how closely it follows the server.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "core/plugin_selection.hpp"
 #include "experiment_options.hpp"
 #include "tools/fidelity.hpp"
+#include "tools/noisy_runs.hpp"
 #include "tools/recording_fidelity.hpp"
 
 namespace skillforge::cli {
@@ -38,12 +39,32 @@ void printRecordings(const std::vector<kernel::RecordingFidelity>& recordings) {
   std::cout << held << " of " << recordings.size() << " recordings hold\n";
 }
 
+void printNoisyRuns(const std::vector<kernel::NoisyRunsFidelity>& walks) {
+  if (walks.empty()) return;
+  std::cout << "\nnoisy runs of the server (server | simulated)   falls       mean displ. m        sd m          mean turn deg      sd deg\n";
+  int held = 0;
+  const auto length = [](const kernel::Spread& s) { return std::hypot(s.mean_displacement_m.x, s.mean_displacement_m.y); };
+  for (const auto& w : walks) {
+    held += w.misses.empty() ? 1 : 0;
+    std::cout << std::left << std::setw(30) << w.name << std::right << std::fixed << std::setw(5) << w.server.falls << " |"
+              << std::setw(3) << w.simulated.falls << std::setprecision(2) << std::setw(9) << length(w.server) << " |"
+              << std::setw(6) << length(w.simulated) << std::setw(8) << w.server.sd_displacement_m << " |" << std::setw(5)
+              << w.simulated.sd_displacement_m << std::setprecision(1) << std::setw(9) << w.server.mean_turn_deg << " |"
+              << std::setw(7) << w.simulated.mean_turn_deg << std::setw(7) << w.server.sd_turn_deg << " |" << std::setw(5)
+              << w.simulated.sd_turn_deg << "  " << (w.misses.empty() ? "holds" : "MISSES: ");
+    for (std::size_t k = 0; k < w.misses.size(); ++k) std::cout << (k ? "; " : "") << w.misses[k];
+    std::cout << '\n';
+  }
+  std::cout << held << " of " << walks.size() << " walks' noisy runs hold\n";
+}
+
 }  // namespace
 
 void addFidelityCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("fidelity", "Replay the official server's recordings on a simulator and compare");
   struct Args {
-    std::string config, captures = "tests/data/simspark-captures", recordings = "tests/data/server-recordings", out;
+    std::string config, captures = "tests/data/simspark-captures", recordings = "tests/data/server-recordings",
+                noisy_runs = "tests/data/server-noisy-runs", out;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -51,6 +72,8 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--captures", args->captures, "the simspark-captures folder");
   cmd->add_option("--recordings", args->recordings,
                   "the server recordings (set/name/ with run.cfg, server.csv, outcome.json; \"\": none)");
+  cmd->add_option("--noisy-runs", args->noisy_runs,
+                  "the server's noisy runs of the walks (name/ with run.cfg, outcomes.json; \"\": none)");
   cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, &exit_code] {
@@ -59,13 +82,17 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
     if (!group) group = Value::group();
     const kernel::SelectedPlugin selected = kernel::selectSimulator(registry, Value::group(), group);
     const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});
+    // Every folder read before anything runs: a broken one is reported at once.
+    const std::vector<kernel::ServerRecording> recorded =
+        args->recordings.empty() ? std::vector<kernel::ServerRecording>{} : kernel::readServerRecordings(args->recordings);
+    const kernel::NoisyRunsSet noisy_runs = args->noisy_runs.empty() ? kernel::NoisyRunsSet{} : kernel::readNoisyRuns(args->noisy_runs);
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
-    std::vector<kernel::RecordingFidelity> recordings;
-    if (!args->recordings.empty())
-      recordings = kernel::measureRecordings(kernel::readServerRecordings(args->recordings), registry, group);
+    const std::vector<kernel::RecordingFidelity> recordings = kernel::measureRecordings(recorded, registry, group);
+    const std::vector<kernel::NoisyRunsFidelity> noisy = kernel::measureNoisyRuns(noisy_runs, registry, group);
     if (args->json) {
       nlohmann::ordered_json report = kernel::toJson(r);
       report["recordings"] = kernel::toJson(recordings);
+      report["noisy_runs"] = kernel::toJson(noisy);
       std::cout << report.dump(2) << '\n';
     } else {
       std::cout << std::fixed << std::setprecision(3) << "standing: foot force " << r.stand_force_simulated_n
@@ -79,6 +106,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
                 << "ball: stops at " << r.ball_stop_simulated_m << " m after " << r.ball_stop_time_simulated_s
                 << " s (recorded " << r.ball_stop_recorded_m << " m, " << r.ball_stop_time_recorded_s << " s)\n";
       printRecordings(recordings);
+      printNoisyRuns(noisy);
     }
     exit_code = 0;
   });

@@ -1,0 +1,174 @@
+#include "tools/noisy_runs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/config_file.hpp"
+#include "experiment/experiment_json.hpp"
+#include "optimization/run_job.hpp"
+#include "skillforge/error.hpp"
+
+namespace skillforge::kernel {
+namespace fs = std::filesystem;
+namespace {
+
+double noiseSetting(const Value& simulator, const char* key, const fs::path& file) {
+  const Value* v = simulator.find(key);
+  if (!v || !v->isNumber())
+    throw InputError(file.string() + ": simulator." + key + " is missing: the noisy runs need the beam noise they were recorded with");
+  return v->asFloat();
+}
+
+std::vector<ExperimentOutcome> readOutcomes(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the server's runs (record.sh writes them)");
+  nlohmann::json all;
+  try {
+    all = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": not JSON: " + e.what());
+  }
+  if (!all.is_array() || all.empty()) throw InputError(file.string() + ": no experiment in it");
+  std::vector<ExperimentOutcome> out;
+  for (const nlohmann::json& e : all) out.push_back(experimentFromJson(e, file.string()));
+  return out;
+}
+
+std::string number(double v, int precision) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+nlohmann::ordered_json toJson(const Spread& s) {
+  return {{"runs", s.runs},
+          {"falls", s.falls},
+          {"mean_displacement_m", {{"x", s.mean_displacement_m.x}, {"y", s.mean_displacement_m.y}}},
+          {"sd_displacement_m", s.sd_displacement_m},
+          {"mean_turn_deg", s.mean_turn_deg},
+          {"sd_turn_deg", s.sd_turn_deg}};
+}
+
+// Spreads agree within a factor of 2, or an absolute slack for spreads near nothing.
+bool spreadsAgree(double server, double simulated, double slack) {
+  return std::abs(simulated - server) <= slack || (simulated <= 2 * server && server <= 2 * simulated);
+}
+
+}  // namespace
+
+NoisyRunsSet readNoisyRuns(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such folder of noisy server runs");
+  NoisyRunsSet set;
+  const fs::path simulator_file = dir / "server_simulator.cfg";
+  if (!fs::exists(simulator_file))
+    throw InputError(simulator_file.string() + ": the noisy runs need the simulator file they were recorded with (record.sh copies it)");
+  const Settings config = readConfigFile(simulator_file);
+  const Value* simulator = config.find("simulator");
+  if (!simulator || !simulator->is(Value::Type::Group))
+    throw InputError(simulator_file.string() + ": no simulator = { ... } group in it");
+  set.beam_noise_m = noiseSetting(*simulator, "beamNoise", simulator_file);
+  set.beam_angle_noise_deg = noiseSetting(*simulator, "beamAngleNoise", simulator_file);
+  for (const auto& folder : fs::directory_iterator(dir)) {
+    if (!folder.is_directory()) continue;
+    NoisyRuns walk;
+    walk.name = folder.path().filename().string();
+    walk.config = folder.path() / "run.cfg";
+    if (!fs::exists(walk.config)) throw InputError(walk.config.string() + ": noisy server runs need their run.cfg");
+    walk.server = readOutcomes(folder.path() / "outcomes.json");
+    set.walks.push_back(std::move(walk));
+  }
+  std::sort(set.walks.begin(), set.walks.end(), [](const NoisyRuns& a, const NoisyRuns& b) { return a.name < b.name; });
+  return set;
+}
+
+Spread spreadOf(const std::vector<ExperimentOutcome>& runs) {
+  Spread s;
+  s.runs = static_cast<int>(runs.size());
+  double sx = 0, sy = 0, st = 0, sxx = 0, syy = 0, stt = 0;
+  for (const ExperimentOutcome& e : runs) {
+    if (e.fell) {
+      ++s.falls;
+      continue;  // a fallen robot's displacement and turn are its roll on the ground
+    }
+    const double x = e.agent_displacement_m.x, y = e.agent_displacement_m.y, t = e.agent_turn_deg;
+    sx += x, sy += y, st += t, sxx += x * x, syy += y * y, stt += t * t;
+  }
+  const int n = s.runs - s.falls;
+  if (n == 0) return s;
+  s.mean_displacement_m = {sx / n, sy / n, 0};
+  s.mean_turn_deg = st / n;
+  const auto variance = [n](double sum, double squares) { return n > 1 ? std::max(0.0, (squares - sum * sum / n) / (n - 1)) : 0.0; };
+  s.sd_displacement_m = std::sqrt(variance(sx, sxx) + variance(sy, syy));
+  s.sd_turn_deg = std::sqrt(variance(st, stt));
+  return s;
+}
+
+std::vector<std::string> spreadMisses(const Spread& server, const Spread& simulated) {
+  std::vector<std::string> misses;
+  const double p_server = static_cast<double>(server.falls) / std::max(server.runs, 1);
+  const double p_simulated = static_cast<double>(simulated.falls) / std::max(simulated.runs, 1);
+  const double p = static_cast<double>(server.falls + simulated.falls) / std::max(server.runs + simulated.runs, 1);
+  const double fall_se = std::sqrt(p * (1 - p) * (1.0 / std::max(server.runs, 1) + 1.0 / std::max(simulated.runs, 1)));
+  if (std::abs(p_simulated - p_server) > 2 * fall_se + 1.0 / std::max(server.runs, 1))
+    misses.push_back("falls in " + std::to_string(simulated.falls) + " of " + std::to_string(simulated.runs) +
+                     " runs against the server's " + std::to_string(server.falls) + " of " + std::to_string(server.runs));
+  const int n_server = server.runs - server.falls, n_simulated = simulated.runs - simulated.falls;
+  if (n_server < 3 || n_simulated < 3) return misses;
+
+  const double dx = simulated.mean_displacement_m.x - server.mean_displacement_m.x;
+  const double dy = simulated.mean_displacement_m.y - server.mean_displacement_m.y;
+  const double displacement_se = std::sqrt(server.sd_displacement_m * server.sd_displacement_m / n_server +
+                                           simulated.sd_displacement_m * simulated.sd_displacement_m / n_simulated);
+  const double server_length = std::hypot(server.mean_displacement_m.x, server.mean_displacement_m.y);
+  if (std::hypot(dx, dy) > std::max({0.10 * server_length, 0.10, 2 * displacement_se}))
+    misses.push_back("mean displacement off by " + number(std::hypot(dx, dy), 3) + " m (of " + number(server_length, 3) + " m)");
+  if (!spreadsAgree(server.sd_displacement_m, simulated.sd_displacement_m, 0.03))
+    misses.push_back("displacement spread " + number(simulated.sd_displacement_m, 3) + " m against " +
+                     number(server.sd_displacement_m, 3) + " m");
+
+  const double turn_se = std::sqrt(server.sd_turn_deg * server.sd_turn_deg / n_server +
+                                   simulated.sd_turn_deg * simulated.sd_turn_deg / n_simulated);
+  const double dturn = simulated.mean_turn_deg - server.mean_turn_deg;
+  if (std::abs(dturn) > std::max(15.0, 2 * turn_se)) misses.push_back("mean turn off by " + number(dturn, 1) + " deg");
+  if (!spreadsAgree(server.sd_turn_deg, simulated.sd_turn_deg, 3.0))
+    misses.push_back("turn spread " + number(simulated.sd_turn_deg, 1) + " deg against " + number(server.sd_turn_deg, 1) + " deg");
+  return misses;
+}
+
+std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginRegistry& registry,
+                                                const std::optional<Value>& simulator) {
+  Value group = simulator.value_or(Value::group());
+  group.set("beamNoise", set.beam_noise_m);
+  group.set("beamAngleNoise", set.beam_angle_noise_deg);
+  std::vector<NoisyRunsFidelity> out;
+  for (const NoisyRuns& walk : set.walks) {
+    const RunJob job(walk.config, registry, std::nullopt, {group, {}, static_cast<int>(walk.server.size())});
+    const std::vector<ExperimentOutcome> simulated = job.run();
+    for (const ExperimentOutcome& e : simulated)
+      if (!e.failure.empty()) throw RuntimeError(walk.config.string() + ": " + e.failure);
+    NoisyRunsFidelity r;
+    r.name = walk.name;
+    r.server = spreadOf(walk.server);
+    r.simulated = spreadOf(simulated);
+    r.misses = spreadMisses(r.server, r.simulated);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+nlohmann::ordered_json toJson(const std::vector<NoisyRunsFidelity>& results) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const NoisyRunsFidelity& r : results)
+    all.push_back({{"name", r.name},
+                   {"holds", r.misses.empty()},
+                   {"misses", r.misses},
+                   {"server", toJson(r.server)},
+                   {"simulated", toJson(r.simulated)}});
+  return all;
+}
+
+}  // namespace skillforge::kernel

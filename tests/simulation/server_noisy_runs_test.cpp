@@ -1,0 +1,121 @@
+// The server's twin (the ode simulator) against the official server's noisy runs of every shipped
+// walk (tests/data/server-noisy-runs, noisy_runs.hpp): 24 runs each, beamed a little off, their
+// falls and the spread of their endings. Without the server; the runs are remade by that folder's
+// record.sh when a walk changes.
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "core/plugin_registry.hpp"
+#include "run_command.hpp"
+#include "tools/noisy_runs.hpp"
+
+namespace skillforge::test {
+namespace {
+
+const std::string kNoisyRuns = std::string(kSourceDir) + "/tests/data/server-noisy-runs";
+
+kernel::Spread spread(int falls, double x, double sd_displacement, double turn, double sd_turn) {
+  kernel::Spread s;
+  s.runs = 24;
+  s.falls = falls;
+  s.mean_displacement_m = {x, 0, 0};
+  s.sd_displacement_m = sd_displacement;
+  s.mean_turn_deg = turn;
+  s.sd_turn_deg = sd_turn;
+  return s;
+}
+
+TEST(NoisyRuns, EveryShippedWalkHasItsRunsOnTheServer) {
+  const kernel::NoisyRunsSet set = kernel::readNoisyRuns(kNoisyRuns);
+  EXPECT_DOUBLE_EQ(set.beam_noise_m, 0.01);
+  EXPECT_DOUBLE_EQ(set.beam_angle_noise_deg, 2.0);
+  std::set<std::string> names;
+  for (const auto& w : set.walks) {
+    names.insert(w.name);
+    EXPECT_EQ(w.server.size(), 24u) << w.name;
+  }
+  for (const auto& walk : std::filesystem::directory_iterator(std::string(kSourceDir) + "/configs/walk")) {
+    const std::string file = walk.path().filename().string();
+    if (walk.path().extension() != ".cfg" || file.rfind("optimize_", 0) == 0) continue;
+    EXPECT_TRUE(names.count("walk_" + walk.path().stem().string())) << file << " has no noisy runs on the server";
+  }
+}
+
+TEST(NoisyRuns, SpreadsAgreeWithinWhatTheirRunsCanResolve) {
+  const kernel::Spread server = spread(6, -2.4, 0.37, 47, 25);
+  EXPECT_TRUE(kernel::spreadMisses(server, server).empty());
+  EXPECT_TRUE(kernel::spreadMisses(server, spread(3, -2.4, 0.36, 55, 22)).empty());  // the twin's Back before its re-tune
+  EXPECT_EQ(kernel::spreadMisses(server, spread(6, -2.4, 0.37, 67, 25)), std::vector<std::string>{"mean turn off by 20.0 deg"});
+  // 18 standing runs of a walk whose turn spreads by 40 deg cannot tell 25 deg apart; 40 deg they can.
+  const kernel::Spread wide = spread(6, -2.4, 0.37, 47, 40);
+  EXPECT_TRUE(kernel::spreadMisses(wide, spread(6, -2.4, 0.37, 72, 40)).empty());
+  EXPECT_EQ(kernel::spreadMisses(wide, spread(6, -2.4, 0.37, 87, 40)), std::vector<std::string>{"mean turn off by 40.0 deg"});
+  const auto misses = kernel::spreadMisses(spread(0, 2.2, 0.15, -11, 9), spread(14, 1.3, 0.62, 130, 40));  // the fast mode's Front
+  ASSERT_EQ(misses.size(), 5u);
+  EXPECT_EQ(misses[0], "falls in 14 of 24 runs against the server's 0 of 24");
+  EXPECT_EQ(misses[2], "displacement spread 0.620 m against 0.150 m");
+  // A walk that falls in every run is held to its falls alone.
+  EXPECT_TRUE(kernel::spreadMisses(spread(24, 0, 0, 0, 0), spread(23, 1, 1, 300, 90)).empty());
+}
+
+TEST(NoisyRuns, AFolderWithoutItsRunsIsOneLineNamingTheFile) {
+  const auto dir = testDir();
+  std::filesystem::create_directories(dir / "walk_x");
+  std::ofstream(dir / "server_simulator.cfg") << "simulator = { name = \"simspark\"; beamNoise = 0.01; beamAngleNoise = 2.0; };\n";
+  std::ofstream(dir / "walk_x" / "run.cfg") << "name = \"x\";\n";
+  try {
+    kernel::readNoisyRuns(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "walk_x" / "outcomes.json").string() + ": cannot read the server's runs (record.sh writes them)");
+  }
+  std::ofstream(dir / "server_simulator.cfg") << "simulator = { name = \"simspark\"; };\n";
+  try {
+    kernel::readNoisyRuns(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "server_simulator.cfg").string() +
+                                         ": simulator.beamNoise is missing: the noisy runs need the beam noise they were recorded with");
+  }
+}
+
+TEST(NoisyRuns, AMissingFolderIsOneLineBeforeAnythingRuns) {
+  const auto r = runSkillforge("fidelity --recordings '' --noisy-runs '" + (testDir() / "none").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "skillforge: error: " + (testDir() / "none").string() + ": no such folder of noisy server runs\n");
+  EXPECT_EQ(r.out, "");  // not even the captures were replayed
+}
+
+class TheTwinOnNoisyRuns : public testing::TestWithParam<std::string> {};
+
+// Each walk its own test: 24 runs of 20 cycles take a few seconds on the twin.
+TEST_P(TheTwinOnNoisyRuns, FallsAndEndingsSpreadAsTheServers) {
+#ifndef SKILLFORGE_HAVE_ODE_PLUGIN
+  GTEST_SKIP() << "the ode simulator is not built (apt install libode-dev)";
+#endif
+  kernel::NoisyRunsSet set = kernel::readNoisyRuns(kNoisyRuns);
+  set.walks.erase(std::remove_if(set.walks.begin(), set.walks.end(), [](const kernel::NoisyRuns& w) { return w.name != GetParam(); }),
+                  set.walks.end());
+  ASSERT_EQ(set.walks.size(), 1u);
+  kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
+  Value twin = Value::group();
+  twin.set("name", Value("ode"));
+  const auto results = kernel::measureNoisyRuns(set, registry, twin);
+  ASSERT_EQ(results.size(), 1u);
+  std::string misses;
+  for (const auto& m : results[0].misses) misses += m + "; ";
+  EXPECT_TRUE(results[0].misses.empty()) << GetParam() << ": " << misses;
+  EXPECT_EQ(results[0].simulated.runs, 24);
+}
+
+INSTANTIATE_TEST_SUITE_P(Walks, TheTwinOnNoisyRuns,
+                         testing::Values("walk_Back", "walk_Front", "walk_FrontF", "walk_FrontS", "walk_RotLeft",
+                                         "walk_RotLeftS", "walk_RotRight", "walk_RotRightS", "walk_SideWalkLeft",
+                                         "walk_SideWalkRight"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace skillforge::test
