@@ -89,6 +89,9 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
     const std::vector<kernel::RecordingFidelity> recordings = kernel::measureRecordings(recorded, registry, group);
     const std::vector<kernel::NoisyRunsFidelity> noisy = kernel::measureNoisyRuns(noisy_runs, registry, group);
+    if (!args->out.empty())
+      for (const auto& walk : noisy)
+        kernel::writeEndingsPlot(walk, std::string(selected.plugin->info().name), std::filesystem::path(args->out) / ("noisy_runs_" + walk.name + ".svg"));
     if (args->json) {
       nlohmann::ordered_json report = kernel::toJson(r);
       report["recordings"] = kernel::toJson(recordings);

@@ -8,6 +8,7 @@
 #include "core/config_file.hpp"
 #include "experiment/experiment_json.hpp"
 #include "optimization/run_job.hpp"
+#include "report/svg_chart.hpp"
 #include "skillforge/error.hpp"
 
 namespace skillforge::kernel {
@@ -152,6 +153,8 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
       if (!e.failure.empty()) throw RuntimeError(walk.config.string() + ": " + e.failure);
     NoisyRunsFidelity r;
     r.name = walk.name;
+    r.server_runs = walk.server;
+    r.simulated_runs = simulated;
     r.server = spreadOf(walk.server);
     r.simulated = spreadOf(simulated);
     r.misses = spreadMisses(r.server, r.simulated);
@@ -169,6 +172,26 @@ nlohmann::ordered_json toJson(const std::vector<NoisyRunsFidelity>& results) {
                    {"server", toJson(r.server)},
                    {"simulated", toJson(r.simulated)}});
   return all;
+}
+
+void writeEndingsPlot(const NoisyRunsFidelity& walk, const std::string& simulated_label, const std::filesystem::path& file) {
+  Chart chart;
+  chart.title = walk.name + ": where " + std::to_string(walk.server_runs.size()) + " runs ended, each beamed a little off";
+  chart.x_label = "displacement x (m)";
+  chart.y_label = "displacement y (m)";
+  const auto add = [&chart](const std::vector<ExperimentOutcome>& runs, bool fell, const std::string& label, const char* colour) {
+    ChartSeries s{label, colour, true, {}, {}};
+    for (const ExperimentOutcome& e : runs)
+      if (e.fell == fell) s.x.push_back(e.agent_displacement_m.x), s.y.push_back(e.agent_displacement_m.y);
+    if (!s.x.empty()) chart.series.push_back(std::move(s));
+  };
+  add(walk.server_runs, false, "server: stood", "#1f77b4");
+  add(walk.simulated_runs, false, simulated_label + ": stood", "#ff7f0e");
+  add(walk.server_runs, true, "server: fell", "#9467bd");
+  add(walk.simulated_runs, true, simulated_label + ": fell", "#d62728");
+  std::ofstream out(file);
+  out << renderSvg(chart, 640, 480);
+  if (!out) throw InputError(file.string() + ": cannot write the plot");
 }
 
 }  // namespace skillforge::kernel

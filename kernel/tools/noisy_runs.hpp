@@ -57,6 +57,7 @@ std::vector<std::string> spreadMisses(const Spread& server, const Spread& simula
 
 struct NoisyRunsFidelity {
   std::string name;
+  std::vector<ExperimentOutcome> server_runs, simulated_runs;
   Spread server, simulated;
   std::vector<std::string> misses;  // empty: it holds
 };
@@ -67,5 +68,9 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
                                                 const std::optional<Value>& simulator);
 
 nlohmann::ordered_json toJson(const std::vector<NoisyRunsFidelity>& results);
+
+// Where each run ended, the server's and the simulated side by side, from above (the agent's
+// displacement; a fall marked apart), as an SVG picture. Throws InputError when it cannot write.
+void writeEndingsPlot(const NoisyRunsFidelity& walk, const std::string& simulated_label, const std::filesystem::path& file);
 
 }  // namespace skillforge::kernel

@@ -89,6 +89,25 @@ TEST(NoisyRuns, AMissingFolderIsOneLineBeforeAnythingRuns) {
   EXPECT_EQ(r.out, "");  // not even the captures were replayed
 }
 
+TEST(NoisyRuns, TheEndingsArePlottedTheServersBesideTheSimulated) {
+  kernel::NoisyRunsFidelity walk;
+  walk.name = "walk_x";
+  ExperimentOutcome stood, fell;
+  stood.agent_displacement_m = {2.0, 0.5, 0};
+  fell.fell = true;
+  walk.server_runs = {stood, stood};
+  walk.simulated_runs = {stood, fell};
+  const auto file = testDir() / "endings.svg";
+  kernel::writeEndingsPlot(walk, "ode", file);
+  std::ifstream in(file);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("walk_x: where 2 runs ended"), std::string::npos);
+  EXPECT_NE(svg.find("server: stood"), std::string::npos);
+  EXPECT_NE(svg.find("ode: fell"), std::string::npos);
+  EXPECT_EQ(svg.find("server: fell"), std::string::npos);  // no series for what did not happen
+  EXPECT_THROW(kernel::writeEndingsPlot(walk, "ode", testDir() / "no" / "such" / "dir.svg"), InputError);
+}
+
 class TheTwinOnNoisyRuns : public testing::TestWithParam<std::string> {};
 
 // Each walk its own test: 24 runs of 20 cycles take a few seconds on the twin.
