@@ -41,13 +41,14 @@ void printRecordings(const std::vector<kernel::RecordingFidelity>& recordings) {
 
 void printNoisyRuns(const std::vector<kernel::NoisyRunsFidelity>& walks) {
   if (walks.empty()) return;
-  std::cout << "\nnoisy runs of the server (server | simulated)   falls       mean displ. m        sd m          mean turn deg      sd deg\n";
+  std::cout << "\nnoisy runs of the server (server | simulated)   falls       mean ball m      mean displ. m        sd m          mean turn deg      sd deg\n";
   int held = 0;
   const auto length = [](const kernel::Spread& s) { return std::hypot(s.mean_displacement_m.x, s.mean_displacement_m.y); };
   for (const auto& w : walks) {
     held += w.misses.empty() ? 1 : 0;
     std::cout << std::left << std::setw(30) << w.name << std::right << std::fixed << std::setw(5) << w.server.falls << " |"
-              << std::setw(3) << w.simulated.falls << std::setprecision(2) << std::setw(9) << length(w.server) << " |"
+              << std::setw(3) << w.simulated.falls << std::setprecision(2) << std::setw(9) << w.server.mean_ball_distance_m << " |"
+              << std::setw(6) << w.simulated.mean_ball_distance_m << std::setw(9) << length(w.server) << " |"
               << std::setw(6) << length(w.simulated) << std::setw(8) << w.server.sd_displacement_m << " |" << std::setw(5)
               << w.simulated.sd_displacement_m << std::setprecision(1) << std::setw(9) << w.server.mean_turn_deg << " |"
               << std::setw(7) << w.simulated.mean_turn_deg << std::setw(7) << w.server.sd_turn_deg << " |" << std::setw(5)
@@ -55,7 +56,7 @@ void printNoisyRuns(const std::vector<kernel::NoisyRunsFidelity>& walks) {
     for (std::size_t k = 0; k < w.misses.size(); ++k) std::cout << (k ? "; " : "") << w.misses[k];
     std::cout << '\n';
   }
-  std::cout << held << " of " << walks.size() << " walks' noisy runs hold\n";
+  std::cout << held << " of " << walks.size() << " walks' and kicks' noisy runs hold\n";
 }
 
 }  // namespace

@@ -48,6 +48,8 @@ std::string number(double v, int precision) {
 nlohmann::ordered_json toJson(const Spread& s) {
   return {{"runs", s.runs},
           {"falls", s.falls},
+          {"mean_ball_distance_m", s.mean_ball_distance_m},
+          {"sd_ball_distance_m", s.sd_ball_distance_m},
           {"mean_displacement_m", {{"x", s.mean_displacement_m.x}, {"y", s.mean_displacement_m.y}}},
           {"sd_displacement_m", s.sd_displacement_m},
           {"mean_turn_deg", s.mean_turn_deg},
@@ -89,6 +91,15 @@ NoisyRunsSet readNoisyRuns(const fs::path& dir) {
 Spread spreadOf(const std::vector<ExperimentOutcome>& runs) {
   Spread s;
   s.runs = static_cast<int>(runs.size());
+  const auto variance = [](double sum, double squares, int n) {
+    return n > 1 ? std::max(0.0, (squares - sum * sum / n) / (n - 1)) : 0.0;
+  };
+  double sb = 0, sbb = 0;
+  for (const ExperimentOutcome& e : runs) {
+    const double b = std::hypot(e.ball_displacement_m.x, e.ball_displacement_m.y);
+    sb += b, sbb += b * b;
+  }
+  if (s.runs > 0) s.mean_ball_distance_m = sb / s.runs, s.sd_ball_distance_m = std::sqrt(variance(sb, sbb, s.runs));
   double sx = 0, sy = 0, st = 0, sxx = 0, syy = 0, stt = 0;
   for (const ExperimentOutcome& e : runs) {
     if (e.fell) {
@@ -102,9 +113,8 @@ Spread spreadOf(const std::vector<ExperimentOutcome>& runs) {
   if (n == 0) return s;
   s.mean_displacement_m = {sx / n, sy / n, 0};
   s.mean_turn_deg = st / n;
-  const auto variance = [n](double sum, double squares) { return n > 1 ? std::max(0.0, (squares - sum * sum / n) / (n - 1)) : 0.0; };
-  s.sd_displacement_m = std::sqrt(variance(sx, sxx) + variance(sy, syy));
-  s.sd_turn_deg = std::sqrt(variance(st, stt));
+  s.sd_displacement_m = std::sqrt(variance(sx, sxx, n) + variance(sy, syy, n));
+  s.sd_turn_deg = std::sqrt(variance(st, stt, n));
   return s;
 }
 
@@ -117,6 +127,17 @@ std::vector<std::string> spreadMisses(const Spread& server, const Spread& simula
   if (std::abs(p_simulated - p_server) > 2 * fall_se + 1.0 / std::max(server.runs, 1))
     misses.push_back("falls in " + std::to_string(simulated.falls) + " of " + std::to_string(simulated.runs) +
                      " runs against the server's " + std::to_string(server.falls) + " of " + std::to_string(server.runs));
+  if (std::max(server.mean_ball_distance_m, simulated.mean_ball_distance_m) >= 0.10) {
+    const double ball_se = std::sqrt(server.sd_ball_distance_m * server.sd_ball_distance_m / std::max(server.runs, 1) +
+                                     simulated.sd_ball_distance_m * simulated.sd_ball_distance_m / std::max(simulated.runs, 1));
+    if (std::abs(simulated.mean_ball_distance_m - server.mean_ball_distance_m) >
+        std::max({0.10 * server.mean_ball_distance_m, 0.15, 2 * ball_se}))
+      misses.push_back("mean ball distance " + number(simulated.mean_ball_distance_m, 3) + " m against " +
+                       number(server.mean_ball_distance_m, 3) + " m");
+    if (!spreadsAgree(server.sd_ball_distance_m, simulated.sd_ball_distance_m, 0.15))
+      misses.push_back("ball distance spread " + number(simulated.sd_ball_distance_m, 3) + " m against " +
+                       number(server.sd_ball_distance_m, 3) + " m");
+  }
   const int n_server = server.runs - server.falls, n_simulated = simulated.runs - simulated.falls;
   if (n_server < 3 || n_simulated < 3) return misses;
 
@@ -175,14 +196,19 @@ nlohmann::ordered_json toJson(const std::vector<NoisyRunsFidelity>& results) {
 }
 
 void writeEndingsPlot(const NoisyRunsFidelity& walk, const std::string& simulated_label, const std::filesystem::path& file) {
+  // A kick is where its ball went; a walk where the agent did.
+  const bool kick = std::max(walk.server.mean_ball_distance_m, walk.simulated.mean_ball_distance_m) >= 0.10;
   Chart chart;
-  chart.title = walk.name + ": where " + std::to_string(walk.server_runs.size()) + " runs ended, each beamed a little off";
-  chart.x_label = "displacement x (m)";
-  chart.y_label = "displacement y (m)";
-  const auto add = [&chart](const std::vector<ExperimentOutcome>& runs, bool fell, const std::string& label, const char* colour) {
+  chart.title = walk.name + ": where " + (kick ? "the ball" : "the agent") + " ended in " +
+                std::to_string(walk.server_runs.size()) + " runs, each beamed a little off";
+  chart.x_label = kick ? "ball displacement x (m)" : "displacement x (m)";
+  chart.y_label = kick ? "ball displacement y (m)" : "displacement y (m)";
+  const auto add = [&](const std::vector<ExperimentOutcome>& runs, bool fell, const std::string& label, const char* colour) {
     ChartSeries s{label, colour, true, {}, {}};
-    for (const ExperimentOutcome& e : runs)
-      if (e.fell == fell) s.x.push_back(e.agent_displacement_m.x), s.y.push_back(e.agent_displacement_m.y);
+    for (const ExperimentOutcome& e : runs) {
+      const Vec3& d = kick ? e.ball_displacement_m : e.agent_displacement_m;
+      if (e.fell == fell) s.x.push_back(d.x), s.y.push_back(d.y);
+    }
     if (!s.x.empty()) chart.series.push_back(std::move(s));
   };
   add(walk.server_runs, false, "server: stood", "#1f77b4");

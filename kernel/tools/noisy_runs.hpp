@@ -2,7 +2,8 @@
 // cycles is chaotic: a micrometre in its first pose ends it degrees elsewhere, so one run of it,
 // on the server or on a model, is one draw, and two models agree on it only by luck. What a model
 // can predict is the spread of its endings when every run starts a little off, as an agent's
-// beam does. One folder per walk:
+// beam does, and for a kick how far the ball goes from a robot that never stands quite where it
+// meant to. One folder per shipped walk and kick:
 //   run.cfg        the run config (an @include of a shipped one)
 //   outcomes.json  its experiments on rcssserver3d with the beam noise below (`skillforge run
 //                  --experiments N --json`)
@@ -24,23 +25,25 @@
 namespace skillforge::kernel {
 
 struct NoisyRuns {
-  std::string name;                      // the folder's: "walk_Back"
+  std::string name;                      // the folder's: "walk_Back", "side_kick_left"
   std::filesystem::path config;          // run.cfg
   std::vector<ExperimentOutcome> server; // outcomes.json
 };
 
 struct NoisyRunsSet {
   double beam_noise_m = 0, beam_angle_noise_deg = 0;  // server_simulator.cfg's
-  std::vector<NoisyRuns> walks;                        // in order of name
+  std::vector<NoisyRuns> walks;                        // walks and kicks, in order of name
 };
 
 // Throws InputError naming the file for a folder that lacks a file or whose files do not read.
 NoisyRunsSet readNoisyRuns(const std::filesystem::path& dir);
 
-// How the endings of a walk's runs spread: the falls, and over the runs that stood, the mean and
-// standard deviation of the agent's displacement and turn.
+// How the endings of a walk's or a kick's runs spread: the falls, the ball's distance (every run:
+// a kick that falls after it has kicked), and over the runs that stood, the mean and standard
+// deviation of the agent's displacement and turn.
 struct Spread {
   int runs = 0, falls = 0;
+  double mean_ball_distance_m = 0, sd_ball_distance_m = 0;
   Vec3 mean_displacement_m{};
   double sd_displacement_m = 0;  // of the displacement vector: sqrt(sd x^2 + sd y^2)
   double mean_turn_deg = 0, sd_turn_deg = 0;
@@ -50,6 +53,8 @@ Spread spreadOf(const std::vector<ExperimentOutcome>& runs);
 // What a model's spread must match of the server's, each bound the bound for one run
 // (docs/fidelity.md) or the difference that this many runs can resolve, whichever is larger:
 //   falls         the shares within two standard errors of their difference (and one run)
+//   ball          where either moved it 0.10 m or more: the means within 10% or 0.15 m; the
+//                 spreads within a factor of 2 or 0.15 m
 //   displacement  the means within 10% or 0.10 m; the spreads within a factor of 2 or 0.03 m
 //   turn          the means within 15 deg; the spreads within a factor of 2 or 3 deg
 // Displacement and turn are compared over the runs that stood, when both have 3 or more.
@@ -62,7 +67,7 @@ struct NoisyRunsFidelity {
   std::vector<std::string> misses;  // empty: it holds
 };
 
-// Runs every walk's config as many times as the server did, on the simulator `simulator` names
+// Runs every walk's and kick's config as many times as the server did, on the simulator `simulator` names
 // (none: the default simulator) with the set's beam noise.
 std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginRegistry& registry,
                                                 const std::optional<Value>& simulator);

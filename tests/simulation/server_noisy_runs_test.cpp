@@ -1,6 +1,6 @@
 // The server's twin (the ode simulator) against the official server's noisy runs of every shipped
-// walk (tests/data/server-noisy-runs, noisy_runs.hpp): 24 runs each, beamed a little off, their
-// falls and the spread of their endings. Without the server; the runs are remade by that folder's
+// walk and kick (tests/data/server-noisy-runs, noisy_runs.hpp): 24 runs each, beamed a little
+// off, their falls and the spread of their endings and of the ball's distance. Without the server; the runs are remade by that folder's
 // record.sh when a walk changes.
 #include <algorithm>
 #include <fstream>
@@ -28,7 +28,7 @@ kernel::Spread spread(int falls, double x, double sd_displacement, double turn, 
   return s;
 }
 
-TEST(NoisyRuns, EveryShippedWalkHasItsRunsOnTheServer) {
+TEST(NoisyRuns, EveryShippedWalkAndKickHasItsRunsOnTheServer) {
   const kernel::NoisyRunsSet set = kernel::readNoisyRuns(kNoisyRuns);
   EXPECT_DOUBLE_EQ(set.beam_noise_m, 0.01);
   EXPECT_DOUBLE_EQ(set.beam_angle_noise_deg, 2.0);
@@ -37,11 +37,13 @@ TEST(NoisyRuns, EveryShippedWalkHasItsRunsOnTheServer) {
     names.insert(w.name);
     EXPECT_EQ(w.server.size(), 24u) << w.name;
   }
-  for (const auto& walk : std::filesystem::directory_iterator(std::string(kSourceDir) + "/configs/walk")) {
-    const std::string file = walk.path().filename().string();
-    if (walk.path().extension() != ".cfg" || file.rfind("optimize_", 0) == 0) continue;
-    EXPECT_TRUE(names.count("walk_" + walk.path().stem().string())) << file << " has no noisy runs on the server";
-  }
+  for (const char* kind : {"walk", "kicks"})
+    for (const auto& config : std::filesystem::directory_iterator(std::string(kSourceDir) + "/configs/" + kind)) {
+      const std::string file = config.path().filename().string();
+      if (config.path().extension() != ".cfg" || file.rfind("optimize_", 0) == 0) continue;
+      const std::string name = (std::string(kind) == "walk" ? "walk_" : "") + config.path().stem().string();
+      EXPECT_TRUE(names.count(name)) << file << " has no noisy runs on the server";
+    }
 }
 
 TEST(NoisyRuns, SpreadsAgreeWithinWhatTheirRunsCanResolve) {
@@ -59,6 +61,13 @@ TEST(NoisyRuns, SpreadsAgreeWithinWhatTheirRunsCanResolve) {
   EXPECT_EQ(misses[2], "displacement spread 0.620 m against 0.150 m");
   // A walk that falls in every run is held to its falls alone.
   EXPECT_TRUE(kernel::spreadMisses(spread(24, 0, 0, 0, 0), spread(23, 1, 1, 300, 90)).empty());
+  // A kick: the ball's distance over every run, fallen or not (the fast mode's optimized side kick).
+  kernel::Spread kick = spread(0, 0, 0.01, 17, 0.7), weak = kick;
+  kick.mean_ball_distance_m = 4.69, kick.sd_ball_distance_m = 1.08;
+  weak.mean_ball_distance_m = 0.46, weak.sd_ball_distance_m = 0.16;
+  EXPECT_TRUE(kernel::spreadMisses(kick, kick).empty());
+  EXPECT_EQ(kernel::spreadMisses(kick, weak), (std::vector<std::string>{"mean ball distance 0.460 m against 4.690 m",
+                                                                       "ball distance spread 0.160 m against 1.080 m"}));
 }
 
 TEST(NoisyRuns, AFolderWithoutItsRunsIsOneLineNamingTheFile) {
@@ -101,16 +110,21 @@ TEST(NoisyRuns, TheEndingsArePlottedTheServersBesideTheSimulated) {
   kernel::writeEndingsPlot(walk, "ode", file);
   std::ifstream in(file);
   const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(svg.find("walk_x: where 2 runs ended"), std::string::npos);
+  EXPECT_NE(svg.find("walk_x: where the agent ended in 2 runs"), std::string::npos);
   EXPECT_NE(svg.find("server: stood"), std::string::npos);
   EXPECT_NE(svg.find("ode: fell"), std::string::npos);
   EXPECT_EQ(svg.find("server: fell"), std::string::npos);  // no series for what did not happen
   EXPECT_THROW(kernel::writeEndingsPlot(walk, "ode", testDir() / "no" / "such" / "dir.svg"), InputError);
+  walk.server.mean_ball_distance_m = 4.7;  // a kick: where its ball went
+  kernel::writeEndingsPlot(walk, "ode", file);
+  std::ifstream kick(file);
+  EXPECT_NE(std::string((std::istreambuf_iterator<char>(kick)), std::istreambuf_iterator<char>()).find("where the ball ended"),
+            std::string::npos);
 }
 
 class TheTwinOnNoisyRuns : public testing::TestWithParam<std::string> {};
 
-// Each walk its own test: 24 runs of 20 cycles take a few seconds on the twin.
+// Each walk and kick its own test: 24 runs of 20 cycles take a few seconds on the twin.
 TEST_P(TheTwinOnNoisyRuns, FallsAndEndingsSpreadAsTheServers) {
 #ifndef SKILLFORGE_HAVE_ODE_PLUGIN
   GTEST_SKIP() << "the ode simulator is not built (apt install libode-dev)";
@@ -133,7 +147,9 @@ TEST_P(TheTwinOnNoisyRuns, FallsAndEndingsSpreadAsTheServers) {
 INSTANTIATE_TEST_SUITE_P(Walks, TheTwinOnNoisyRuns,
                          testing::Values("walk_Back", "walk_Front", "walk_FrontF", "walk_FrontS", "walk_RotLeft",
                                          "walk_RotLeftS", "walk_RotRight", "walk_RotRightS", "walk_SideWalkLeft",
-                                         "walk_SideWalkRight"),
+                                         "walk_SideWalkRight", "distance_kick_4m_optimized", "forward_kick_right",
+                                         "forward_kick_right_max", "forward_kick_right_optimized", "side_kick_left",
+                                         "side_kick_left_optimized"),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
