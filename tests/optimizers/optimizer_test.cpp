@@ -5,6 +5,7 @@
 #include "core/config_file.hpp"
 #include "core/plugin_selection.hpp"
 #include "optimizer_fixture.hpp"
+#include "skillforge/random.hpp"
 
 namespace skillforge::test {
 namespace {
@@ -282,6 +283,52 @@ TEST(SimulatedAnnealing, ItsDefaultTemperatureIsRelativeToTheFitnessSpread) {
   for (const double worse : {1e-3, 1.0, 1e3})
     EXPECT_NEAR(acceptedShare("relativeTemperature = 1.0;", worse), std::exp(-1.0), 0.015) << worse;
   EXPECT_LT(acceptedShare("thesis = true; temperature = 1.0;", 1e3), 1e-3);
+}
+
+// Noisy shifted Rosenbrock in 60 dimensions, as bench/optimizers' cell where sa lost to random
+// search: the noise's sd is 28% of f at the start, more than any one step gains. A user takes a
+// run's best observed point; a search that takes the noise for progress wanders uphill and its
+// luckiest value lies on a worse point than the start as often as not (sa's did in 11 of these
+// 20 runs before it measured the noise; now in 4).
+TEST(SimulatedAnnealing, UnderNoiseItDoesNotEndWorseThanItsStart) {
+  const std::size_t n = 60;
+  skillforge::Random shift_random(7);
+  ParameterVector optimum(n);
+  for (double& c : optimum) c = shift_random.uniform(-2, 2);
+  auto rosenbrock = [&](const ParameterVector& x) {
+    double f = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double a = x[i] - optimum[i] + 1, b = x[i + 1] - optimum[i + 1] + 1;
+      f += 100 * (b - a * a) * (b - a * a) + (1 - a) * (1 - a);
+    }
+    return f;
+  };
+  const double at_start = rosenbrock(ParameterVector(n, 0.0)), sigma = at_start / 3.6;
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    OptimizerRun run("sa", box(n, 0.0, -5, 5), "", seed);
+    skillforge::Random noise(seed * 31 + 5);
+    double best_observed = std::numeric_limits<double>::infinity(), true_at_best = 0;
+    run.run([&](const ParameterVector& x) {
+      const double f = rosenbrock(x), observed = f + noise.normal(0, sigma);
+      if (observed < best_observed) {
+        best_observed = observed;
+        true_at_best = f;
+      }
+      return -observed;
+    }, 2500);
+    if (true_at_best < at_start) ++better;
+  }
+  EXPECT_GE(better, 13);  // a coin would give 10; measured: 16
+}
+
+TEST(SimulatedAnnealing, ItsNoiseMarginLeavesADeterministicRunAsItWas) {
+  // A deterministic objective is seen to be one by its first re-evaluation: the measured noise is
+  // 0, and the margin (in units of it) changes no step of the run.
+  OptimizerRun none("sa", box(10, 3.0), "noiseMargin = 0.0;"), wide("sa", box(10, 3.0), "noiseMargin = 5.0;");
+  none.run(sphere, 1000);
+  wide.run(sphere, 1000);
+  EXPECT_EQ(none.evaluated, wide.evaluated);
 }
 
 TEST(TabuSearch, NeverRetriesASolutionLikeOneItTried) {
