@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "runs in parallel")->check(CLI::PositiveNumber);
   app.add_option("--dimensions", dimensions, "problem dimensions")->delimiter(',');
   app.add_option("--only", only, "algorithms to run (default: all)")->delimiter(',');
-  app.add_option("--set", overrides, "change a SkillForge algorithm's setting: sf:cmaes.sigma0=2 (repeatable)");
+  app.add_option("--set", overrides, "change a SkillForge algorithm's setting: sf:cmaes.sigma0=2, sf:cmaes.restartRegime=bipop (repeatable)");
   app.add_option("--out", out, "folder for runs.csv, results.md and results.svg");
   CLI11_PARSE(app, argc, argv);
 

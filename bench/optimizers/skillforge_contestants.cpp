@@ -25,8 +25,9 @@ std::string describe(const PluginSetup& setup) {
   for (const auto& [key, value] : setup.settings) {
     if (!text.empty()) text += ", ";
     text += key + " = " +
-            (value.is(Value::Type::Bool)  ? std::string(value.asBool() ? "true" : "false")
-             : value.is(Value::Type::Int) ? std::to_string(value.asInt())
+            (value.is(Value::Type::Bool)    ? std::string(value.asBool() ? "true" : "false")
+             : value.is(Value::Type::String) ? "\"" + value.asString() + "\""
+             : value.is(Value::Type::Int)    ? std::to_string(value.asInt())
                                           : fmt::format("{:g}", value.asFloat()));
   }
   return text.empty() ? "defaults" : text;
@@ -70,12 +71,14 @@ std::vector<Contestant> skillforgeContestants(const std::string& plugin_dir, con
   for (const std::string& o : overrides) {  // "sf:ALGORITHM.KEY=VALUE"
     const auto dot = o.find('.'), eq = o.find('=');
     if (o.rfind("sf:", 0) != 0 || dot == std::string::npos || eq == std::string::npos || eq < dot)
-      throw std::runtime_error("--set '" + o + "': expected sf:ALGORITHM.KEY=VALUE (a number, true or false), e.g. sf:cmaes.sigma0=2");
+      throw std::runtime_error("--set '" + o + "': expected sf:ALGORITHM.KEY=VALUE (a number, true, false or a word), e.g. sf:cmaes.sigma0=2");
     const std::string algorithm = o.substr(3, dot - 3), key = o.substr(dot + 1, eq - dot - 1);
     const std::string text = o.substr(eq + 1);
     auto setup = std::find_if(setups.begin(), setups.end(), [&](const PluginSetup& s) { return s.algorithm == algorithm; });
     if (setup == setups.end()) throw std::runtime_error("--set '" + o + "': no SkillForge algorithm '" + algorithm + "'");
+    const bool number = !text.empty() && text.find_first_not_of("+-0123456789.eE") == std::string::npos;
     const Value value = text == "true" || text == "false" ? Value(text == "true")
+                        : !number                         ? Value(text)  // a string: sf:cmaes.restartRegime=bipop
                         : text.find_first_of(".eE") == std::string::npos ? Value(static_cast<std::int64_t>(std::stoll(text)))
                                                                           : Value(std::stod(text));
     auto it = std::find_if(setup->settings.begin(), setup->settings.end(), [&](const auto& kv) { return kv.first == key; });

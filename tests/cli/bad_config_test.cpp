@@ -107,6 +107,12 @@ TEST_F(BadConfig, CmaesWithOneSamplePerGenerationIsRefused) {
   expectOneLineError(r, 2, {"run.cfg:2", "popSize = 1 is too small for CMA-ES"});
 }
 
+TEST_F(BadConfig, AnUnknownCmaesRestartRegimeIsRefused) {
+  const auto r = runSkillforge("check " + cfg("problem = { function = \"sphere\"; dimension = 3; };\n"
+                                              "algorithm = { name = \"cmaes\"; restartRegime = \"bipopp\"; };\n"));
+  expectOneLineError(r, 2, {"run.cfg:2", "'restartRegime' must be \"bipop\", \"ipop\" or \"none\", not \"bipopp\""});
+}
+
 TEST_F(BadConfig, ASeedThatIsNoWholeNumberIsRefused) {
   const std::string config = cfg(good_rest);
   for (const char* seed : {"-1", "99999999999999999999999", "1.5"})

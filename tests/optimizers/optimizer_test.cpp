@@ -399,5 +399,55 @@ TEST(Cmaes, SolvesARotatedIllConditionedEllipsoid) {
   EXPECT_GT(run.run(ellipsoid, 8000), -1e-8);
 }
 
+
+double rastrigin(const ParameterVector& x) {  // optimum 0 at x = 1, a local minimum at every other integer point
+  double f = 0;
+  for (double v : x) f += (v - 1) * (v - 1) - 10 * std::cos(2 * M_PI * (v - 1)) + 10;
+  return -f;
+}
+
+// What a status line says after `key=`.
+double statusValue(const Optimizer& optimizer, const std::string& key) {
+  const std::string status = optimizer.status();
+  return std::stod(status.substr(status.find(key + "=") + key.size() + 1));
+}
+
+TEST(Cmaes, BipopRestartsAlternateLargeAndSmallPopulations) {
+  // Rastrigin in 5-D traps a run in a local minimum; it stagnates, and BIPOP restarts it: within
+  // 4,000 evaluations a large run with twice the population, and small runs (at most the first
+  // population, measured: 2) in between.
+  OptimizerRun run("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"bipop\";", 3);
+  const double first = statusValue(*run.optimizer, "lambda");
+  double largest = first, smallest = first;
+  while (run.evaluated.size() < 4000 && !run.optimizer->done()) {
+    run.run(rastrigin, run.evaluated.size() + 1);  // one generation
+    largest = std::max(largest, statusValue(*run.optimizer, "lambda"));
+    smallest = std::min(smallest, statusValue(*run.optimizer, "lambda"));
+  }
+  EXPECT_GE(statusValue(*run.optimizer, "restarts"), 1);
+  EXPECT_GE(statusValue(*run.optimizer, "small"), 1);
+  EXPECT_GE(largest, 2 * first);
+  EXPECT_LE(smallest, first);
+  // The same seed, the same run.
+  OptimizerRun again("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"bipop\";", 3);
+  again.run(rastrigin, run.evaluated.size());
+  EXPECT_EQ(again.evaluated, run.evaluated);
+}
+
+TEST(Cmaes, RestartRegimes) {
+  // ipop doubles the population at every restart; none stops at the first stagnation.
+  OptimizerRun ipop("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"ipop\"; restarts = 2;", 3);
+  ipop.run(rastrigin, 100000);
+  EXPECT_TRUE(ipop.optimizer->done());
+  EXPECT_EQ(statusValue(*ipop.optimizer, "restarts"), 2);
+  EXPECT_EQ(statusValue(*ipop.optimizer, "lambda"), 4 * 8);  // 4 + 3 ln 5 = 8, doubled twice
+  OptimizerRun none("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"none\";", 3);
+  none.run(rastrigin, 100000);
+  EXPECT_TRUE(none.optimizer->done());
+  EXPECT_EQ(statusValue(*none.optimizer, "restarts"), 0);
+  EXPECT_EQ(statusValue(*none.optimizer, "lambda"), 8);
+  EXPECT_LT(none.evaluated.size(), ipop.evaluated.size());
+  EXPECT_THROW(OptimizerRun("cmaes", box(2, 0), "restartRegime = \"cipop\";"), InputError);
+}
 }  // namespace
 }  // namespace skillforge::test

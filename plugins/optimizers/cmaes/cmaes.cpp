@@ -5,8 +5,16 @@
 // change (the search space's scale), or with `thesis = true` half its change range (minChange..
 // maxChange degrees for angles, minChangeDelta..maxChangeDelta seconds for durations), starting at the hand-made behaviour with step size sigma0. A sample outside
 // the bounds is drawn again (up to 10 times), then clamped, and the clamped point is what is
-// evaluated and learned from. A run restarts from the best point so far with twice the
-// population (IPOP) once sigma collapses, the best fitness stagnates or C is ill-conditioned.
+// evaluated and learned from. A run restarts from the best point so far once sigma collapses,
+// the best fitness stagnates or C is ill-conditioned (and by default, not with `thesis = true`,
+// on Hansen's other criteria: a diverging step, no improvement of a generation's best and median
+// over 120 + 30 n / lambda generations; a flat generation grows the step), with twice the population
+// (IPOP, `restartRegime = "ipop"`, the default) or alternating large and small populations
+// (BIPOP, "bipop": see restart()). BIPOP is not the default, by measurement (bench/optimizers,
+// docs/benchmarks.md): in 2,500 evaluations a run rarely stagnates (one run of 320 restarted,
+// the same either way but for its own result), and at 25,000 in 20-D the small runs take half
+// the budget from the large populations that solve Rastrigin (median 9.5 -> 15, rotated 8.5 ->
+// 18); the functions where BIPOP wins (Schwefel, Gallagher, Katsuura) are not benchmarked.
 //
 // Beyond Hansen's tutorial, by default (not with `thesis = true`): each generation also evaluates
 // its mean, which is not ranked. The mean lies nearer the optimum than any sample (a sample is
@@ -41,7 +49,10 @@ class Cmaes final : public Optimizer {
     return thesisSchema() + ChangeRanges::schema() + SettingsSchema{
         {"sigma0", Value(1.0), "initial step size, in units of each parameter's step", 1e-12, 1e6},
         {"popSize", Value(0), "samples per generation, 2 or more (0: 4 + 3 ln n)", 0, 100000},
-        {"restarts", Value(9), "IPOP restarts, each with twice the population", 0, 100},
+        {"restarts", Value(9), "restarts with twice the population (with restartRegime = \"bipop\", the small runs between them are not counted)", 0, 100},
+        {"restartRegime", Value("ipop"),
+         "\"bipop\": alternate large-population restarts (IPOP) with small-population, small-step ones on an equal budget "
+         "(Hansen 2009); \"ipop\": each restart with twice the population; \"none\": stop when the run stagnates"},
         {"tolX", Value(1e-7), "restart when sigma times the largest axis falls below this", 0, 1},
         {"noiseRatio", Value(0.3),
          "without thesis: grow the population where the noise's sd exceeds this fraction of a generation's fitness spread",
@@ -53,6 +64,14 @@ class Cmaes final : public Optimizer {
         sigma0_(c.settings.real("sigma0")), max_restarts_(static_cast<int>(c.settings.integer("restarts"))),
         tol_x_(c.settings.real("tolX")), noise_ratio_(c.settings.real("noiseRatio")), random_(c.seed) {
     requireParameters(space_, "cmaes");
+    const Value& regime = c.settings.at("restartRegime");
+    if (regime.asString() == "bipop") regime_ = Regime::Bipop;
+    else if (regime.asString() == "ipop") regime_ = Regime::Ipop;
+    else if (regime.asString() == "none") regime_ = Regime::None;
+    else
+      throw InputError(regime.where.describe() + ": 'restartRegime' must be \"bipop\", \"ipop\" or \"none\", not \"" +
+                       regime.asString() + "\"");
+    if (regime_ == Regime::None) max_restarts_ = 0;
     const int given = static_cast<int>(c.settings.integer("popSize"));
     if (given == 1)  // one sample a generation ranks nothing: CMA-ES needs two to select from
       throw InputError(c.settings.at("popSize").where.describe() + ": popSize = 1 is too small for CMA-ES; give 2 or more (0: 4 + 3 ln n)");
@@ -62,9 +81,10 @@ class Cmaes final : public Optimizer {
     origin_ = initialPoint(space_);
     const bool thesis = c.settings.flag("thesis");
     evaluate_mean_ = !thesis;
+    more_criteria_ = !thesis;
     scale_ = stepScales(space_, thesis, ranges_);
     best_z_ = VectorXd::Zero(n_);
-    startRun(best_z_);
+    startRun(best_z_, sigma0_);
   }
 
   std::vector<ParameterVector> ask() override {
@@ -107,25 +127,61 @@ class Cmaes final : public Optimizer {
       best_fitness_ = fitness[mean_at];
       best_z_ = toZ(candidates[mean_at]);
     }
+    run_evaluations_ += static_cast<long>(candidates.size());
     update(order);  // with this generation's weights; a population grown for noise starts with the next
     if (candidates.size() > mean_at + 1) measureNoise(fitness, fitness[mean_at] - fitness[mean_at + 1]);
     history_.push_back(fitness[order[0]]);
+    median_history_.push_back(fitness[order[order.size() / 2]]);
+    // Flat fitness (Hansen's tutorial, by default): the best and the 0.7 lambda-th sample are
+    // equal, a plateau the step cannot see out of (a kick's samples that all fell alike); the
+    // step grows to look beyond it. Were it to last, the equal best values restart the run.
+    if (more_criteria_ && fitness[order[0]] == fitness[order[std::min(order.size() - 1, std::size_t(std::ceil(0.7 * lambda_)) - 1)]])
+      sigma_ *= std::exp(0.2 + c_sigma_ / d_sigma_);
     ++generation_;
-    if (shouldRestart() && restarts_ < max_restarts_) {
-      ++restarts_;
-      lambda_ *= 2;
-      startRun(best_z_);
-    }
+    if (shouldRestart() && restarts_ < max_restarts_) restart();
   }
 
   bool done() const override { return restarts_ >= max_restarts_ && shouldRestart(); }
 
   std::string status() const override {
     return "sigma=" + describe(sigma_) + " lambda=" + std::to_string(lambda_) + " restarts=" + std::to_string(restarts_) +
+           (regime_ == Regime::Bipop ? " small=" + std::to_string(small_runs_) : "") +
            (noise_measurements_ > 0 ? " noise/spread=" + describe(std::sqrt(noise_variance_ / std::max(spread_variance_, 1e-300))) : "");
   }
 
  private:
+  // A new run from the best point so far. IPOP: twice the population. BIPOP (Hansen, "Benchmarking
+  // a BI-population CMA-ES on the BBOB-2009 function testbed"): two regimes, each given about the
+  // same evaluations. The large one is IPOP's, lambda_def 2^i with sigma0 (i counts its restarts;
+  // the first run is its i = 0): a large population smooths a multimodal landscape's global
+  // structure (Rastrigin's bowl). The small one draws U, V uniform in [0, 1] and runs with
+  // lambda_def (lambda_large / 2 lambda_def)^(U^2) samples and sigma0 10^(-2V): many cheap local
+  // runs of varied reach, for weakly structured landscapes whose good basins are found by trying
+  // often (BBOB's Schwefel, Gallagher, Katsuura, where BIPOP beats IPOP). The next run is the regime
+  // that has spent fewer evaluations; only large restarts count against `restarts`.
+  void restart() {
+    double sigma = sigma0_;
+    if (regime_ == Regime::Ipop) {
+      ++restarts_;
+      lambda_ *= 2;
+    } else {
+      (small_run_ ? small_evaluations_ : large_evaluations_) += run_evaluations_;
+      small_run_ = small_evaluations_ < large_evaluations_;
+      if (small_run_) {
+        const double u = random_.uniform(), v = random_.uniform();
+        const double large = double(first_lambda_) * std::pow(2.0, large_restarts_);
+        lambda_ = std::max(2, static_cast<int>(std::floor(first_lambda_ * std::pow(0.5 * large / first_lambda_, u * u))));
+        sigma = sigma0_ * std::pow(10.0, -2 * v);
+        ++small_runs_;
+      } else {
+        ++restarts_;
+        ++large_restarts_;
+        lambda_ = first_lambda_ << large_restarts_;
+      }
+    }
+    startRun(best_z_, sigma);
+  }
+
   // UH-CMA-ES's idea, simplified: from `difference`, two evaluations of one point, and the
   // spread of the samples' fitness, whether the ranking is noise; if so the population grows.
   void measureNoise(const std::vector<double>& fitness, double difference) {
@@ -173,16 +229,19 @@ class Cmaes final : public Optimizer {
     chi_n_ = std::sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n));
   }
 
-  void startRun(const VectorXd& mean) {
+  void startRun(const VectorXd& mean, double sigma) {
     setPopulation();
     mean_ = mean;
-    sigma_ = sigma0_;
+    sigma_ = sigma;
+    run_sigma0_ = sigma;
+    run_evaluations_ = 0;
     C_ = MatrixXd::Identity(n_, n_);
     B_ = MatrixXd::Identity(n_, n_);
     D_ = VectorXd::Ones(n_);
     p_sigma_ = VectorXd::Zero(n_);
     p_c_ = VectorXd::Zero(n_);
     history_.clear();
+    median_history_.clear();
     run_generation_ = 0;
     eigen_stale_ = false;
   }
@@ -227,6 +286,25 @@ class Cmaes final : public Optimizer {
       const auto [lo, hi] = std::minmax_element(first, history_.end());
       if (*hi - *lo <= 1e-12 * (std::abs(*hi) + 1e-12)) return true;
     }
+    if (!more_criteria_) return false;  // the thesis's runs restart as they always did
+    // Hansen's other criteria (tutorial, appendix B.3). TolXUp: the step grew 1e4-fold, the run diverges (sigma0 far too small).
+    if (sigma_ * D_.maxCoeff() > 1e4 * run_sigma0_) return true;
+    // Stagnation: over the last 120 + 30 n / lambda generations (at least), neither the best nor
+    // the median of a generation improved from the first 30% of them to the last 30%.
+    const std::size_t stagnation = 120 + std::size_t(std::ceil(30.0 * n_ / lambda_));
+    if (history_.size() >= stagnation) {
+      const std::size_t k = std::size_t(0.3 * double(history_.size()));
+      auto median = [](std::vector<double>::const_iterator a, std::vector<double>::const_iterator b) {
+        std::vector<double> v(a, b);
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+        return v[v.size() / 2];
+      };
+      const bool best_stalled = median(history_.end() - std::ptrdiff_t(k), history_.end()) <=
+                                median(history_.begin(), history_.begin() + std::ptrdiff_t(k));
+      const bool median_stalled = median(median_history_.end() - std::ptrdiff_t(k), median_history_.end()) <=
+                                  median(median_history_.begin(), median_history_.begin() + std::ptrdiff_t(k));
+      if (best_stalled && median_stalled) return true;
+    }
     return false;
   }
 
@@ -270,8 +348,14 @@ class Cmaes final : public Optimizer {
   bool noise_free_ = false;
   int noise_measurements_ = 0, since_growth_ = 0, first_lambda_ = 0;
   double noise_variance_ = 0, spread_variance_ = 0;
-  std::vector<double> history_;
+  std::vector<double> history_, median_history_;  // of this run's generations: the best and the median fitness
+  bool more_criteria_ = true;  // Hansen's other criteria and the flat-fitness step; not with thesis = true
+  double run_sigma0_ = 1;
   int run_generation_ = 0, generation_ = 0, restarts_ = 0;
+  enum class Regime { None, Ipop, Bipop } regime_ = Regime::Ipop;
+  bool small_run_ = false;  // BIPOP: this run is the small regime's (the first is the large one's)
+  long run_evaluations_ = 0, small_evaluations_ = 0, large_evaluations_ = 0;
+  int large_restarts_ = 0, small_runs_ = 0;
   bool started_ = false;
   double best_fitness_ = -std::numeric_limits<double>::infinity();
   VectorXd best_z_;
@@ -279,5 +363,5 @@ class Cmaes final : public Optimizer {
 
 }  // namespace
 
-SKILLFORGE_OPTIMIZER_PLUGIN(Cmaes, "cmaes", "1.0.0",
-                            "CMA-ES with IPOP restarts (Hansen's tutorial), in each parameter's step units")
+SKILLFORGE_OPTIMIZER_PLUGIN(Cmaes, "cmaes", "1.1.0",
+                            "CMA-ES with IPOP or BIPOP restarts (Hansen's tutorial), in each parameter's step units")
