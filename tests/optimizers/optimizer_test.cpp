@@ -5,6 +5,7 @@
 #include "core/config_file.hpp"
 #include "core/plugin_selection.hpp"
 #include "optimizer_fixture.hpp"
+#include "skillforge/random.hpp"
 
 namespace skillforge::test {
 namespace {
@@ -284,6 +285,52 @@ TEST(SimulatedAnnealing, ItsDefaultTemperatureIsRelativeToTheFitnessSpread) {
   EXPECT_LT(acceptedShare("thesis = true; temperature = 1.0;", 1e3), 1e-3);
 }
 
+// Noisy shifted Rosenbrock in 60 dimensions, as bench/optimizers' cell where sa lost to random
+// search: the noise's sd is 28% of f at the start, more than any one step gains. A user takes a
+// run's best observed point; a search that takes the noise for progress wanders uphill and its
+// luckiest value lies on a worse point than the start as often as not (sa's did in 11 of these
+// 20 runs before it measured the noise; now in 4).
+TEST(SimulatedAnnealing, UnderNoiseItDoesNotEndWorseThanItsStart) {
+  const std::size_t n = 60;
+  skillforge::Random shift_random(7);
+  ParameterVector optimum(n);
+  for (double& c : optimum) c = shift_random.uniform(-2, 2);
+  auto rosenbrock = [&](const ParameterVector& x) {
+    double f = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double a = x[i] - optimum[i] + 1, b = x[i + 1] - optimum[i + 1] + 1;
+      f += 100 * (b - a * a) * (b - a * a) + (1 - a) * (1 - a);
+    }
+    return f;
+  };
+  const double at_start = rosenbrock(ParameterVector(n, 0.0)), sigma = at_start / 3.6;
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    OptimizerRun run("sa", box(n, 0.0, -5, 5), "", seed);
+    skillforge::Random noise(seed * 31 + 5);
+    double best_observed = std::numeric_limits<double>::infinity(), true_at_best = 0;
+    run.run([&](const ParameterVector& x) {
+      const double f = rosenbrock(x), observed = f + noise.normal(0, sigma);
+      if (observed < best_observed) {
+        best_observed = observed;
+        true_at_best = f;
+      }
+      return -observed;
+    }, 2500);
+    if (true_at_best < at_start) ++better;
+  }
+  EXPECT_GE(better, 13);  // a coin would give 10; measured: 16
+}
+
+TEST(SimulatedAnnealing, ItsNoiseMarginLeavesADeterministicRunAsItWas) {
+  // A deterministic objective is seen to be one by its first re-evaluation: the measured noise is
+  // 0, and the margin (in units of it) changes no step of the run.
+  OptimizerRun none("sa", box(10, 3.0), "noiseMargin = 0.0;"), wide("sa", box(10, 3.0), "noiseMargin = 5.0;");
+  none.run(sphere, 1000);
+  wide.run(sphere, 1000);
+  EXPECT_EQ(none.evaluated, wide.evaluated);
+}
+
 TEST(TabuSearch, NeverRetriesASolutionLikeOneItTried) {
   // One parameter, neighbours anywhere in [0, 4], its step 2: with a threshold of 0.05 no two
   // tried solutions may lie within 0.1 of each other (12 of them leave plenty of room).
@@ -352,5 +399,55 @@ TEST(Cmaes, SolvesARotatedIllConditionedEllipsoid) {
   EXPECT_GT(run.run(ellipsoid, 8000), -1e-8);
 }
 
+
+double rastrigin(const ParameterVector& x) {  // optimum 0 at x = 1, a local minimum at every other integer point
+  double f = 0;
+  for (double v : x) f += (v - 1) * (v - 1) - 10 * std::cos(2 * M_PI * (v - 1)) + 10;
+  return -f;
+}
+
+// What a status line says after `key=`.
+double statusValue(const Optimizer& optimizer, const std::string& key) {
+  const std::string status = optimizer.status();
+  return std::stod(status.substr(status.find(key + "=") + key.size() + 1));
+}
+
+TEST(Cmaes, BipopRestartsAlternateLargeAndSmallPopulations) {
+  // Rastrigin in 5-D traps a run in a local minimum; it stagnates, and BIPOP restarts it: within
+  // 4,000 evaluations a large run with twice the population, and small runs (at most the first
+  // population, measured: 2) in between.
+  OptimizerRun run("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"bipop\";", 3);
+  const double first = statusValue(*run.optimizer, "lambda");
+  double largest = first, smallest = first;
+  while (run.evaluated.size() < 4000 && !run.optimizer->done()) {
+    run.run(rastrigin, run.evaluated.size() + 1);  // one generation
+    largest = std::max(largest, statusValue(*run.optimizer, "lambda"));
+    smallest = std::min(smallest, statusValue(*run.optimizer, "lambda"));
+  }
+  EXPECT_GE(statusValue(*run.optimizer, "restarts"), 1);
+  EXPECT_GE(statusValue(*run.optimizer, "small"), 1);
+  EXPECT_GE(largest, 2 * first);
+  EXPECT_LE(smallest, first);
+  // The same seed, the same run.
+  OptimizerRun again("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"bipop\";", 3);
+  again.run(rastrigin, run.evaluated.size());
+  EXPECT_EQ(again.evaluated, run.evaluated);
+}
+
+TEST(Cmaes, RestartRegimes) {
+  // ipop doubles the population at every restart; none stops at the first stagnation.
+  OptimizerRun ipop("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"ipop\"; restarts = 2;", 3);
+  ipop.run(rastrigin, 100000);
+  EXPECT_TRUE(ipop.optimizer->done());
+  EXPECT_EQ(statusValue(*ipop.optimizer, "restarts"), 2);
+  EXPECT_EQ(statusValue(*ipop.optimizer, "lambda"), 4 * 8);  // 4 + 3 ln 5 = 8, doubled twice
+  OptimizerRun none("cmaes", box(5, 4.0, -5, 5), "restartRegime = \"none\";", 3);
+  none.run(rastrigin, 100000);
+  EXPECT_TRUE(none.optimizer->done());
+  EXPECT_EQ(statusValue(*none.optimizer, "restarts"), 0);
+  EXPECT_EQ(statusValue(*none.optimizer, "lambda"), 8);
+  EXPECT_LT(none.evaluated.size(), ipop.evaluated.size());
+  EXPECT_THROW(OptimizerRun("cmaes", box(2, 0), "restartRegime = \"cipop\";"), InputError);
+}
 }  // namespace
 }  // namespace skillforge::test
