@@ -170,8 +170,6 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
   for (const NoisyRuns& walk : set.walks) {
     const RunJob job(walk.config, registry, std::nullopt, {group, {}, static_cast<int>(walk.server.size())});
     const std::vector<ExperimentOutcome> simulated = job.run();
-    for (const ExperimentOutcome& e : simulated)
-      if (!e.failure.empty()) throw RuntimeError(walk.config.string() + ": " + e.failure);
     NoisyRunsFidelity r;
     r.name = walk.name;
     r.server_runs = walk.server;
@@ -179,6 +177,12 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
     r.server = spreadOf(walk.server);
     r.simulated = spreadOf(simulated);
     r.misses = spreadMisses(r.server, r.simulated);
+    // A run the simulator could not finish is a miss of its own; the other walks still run.
+    for (std::size_t k = 0; k < simulated.size(); ++k)
+      if (!simulated[k].failure.empty()) {
+        r.misses.insert(r.misses.begin(), "run " + std::to_string(k) + " failed: " + simulated[k].failure);
+        break;
+      }
     out.push_back(std::move(r));
   }
   return out;

@@ -68,7 +68,7 @@ struct NoisyRunsFidelity {
 };
 
 // Runs every walk's and kick's config as many times as the server did, on the simulator `simulator` names
-// (none: the default simulator) with the set's beam noise.
+// (none: the default simulator) with the set's beam noise. A run that fails is a miss of its walk.
 std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginRegistry& registry,
                                                 const std::optional<Value>& simulator);
 
