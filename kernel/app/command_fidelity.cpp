@@ -1,12 +1,14 @@
 // skillforge fidelity [--simulator CONFIG] [--captures DIR] [--recordings DIR] [--noisy-runs DIR]
 // [--out DIR] [--json]: replay the official server's captures on a simulator, run its recordings'
 // configs there, and its noisy runs' as often, and report how closely it follows the server.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/config_file.hpp"
+#include "core/nearest_name.hpp"
 #include "core/plugin_objects.hpp"
 #include "core/plugin_selection.hpp"
 #include "experiment_options.hpp"
@@ -59,6 +61,23 @@ void printNoisyRuns(const std::vector<kernel::NoisyRunsFidelity>& walks) {
   std::cout << held << " of " << walks.size() << " walks' and kicks' noisy runs hold\n";
 }
 
+// --only: the recordings and noisy runs named, each name of at least one of them.
+void keepOnly(const std::vector<std::string>& names, std::vector<kernel::ServerRecording>& recorded,
+              std::vector<kernel::NoisyRuns>& noisy) {
+  std::vector<std::string> known;
+  for (const auto& r : recorded) known.push_back(r.name);
+  for (const auto& w : noisy) known.push_back(w.name);
+  for (const std::string& name : names)
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      const std::string nearest = kernel::nearestName(name, known);
+      throw InputError("--only " + name + ": no recording or noisy runs of that name" +
+                       (nearest.empty() ? std::string(" (skillforge fidelity lists them)") : " (did you mean " + nearest + "?)"));
+    }
+  const auto unnamed = [&names](const auto& item) { return std::find(names.begin(), names.end(), item.name) == names.end(); };
+  recorded.erase(std::remove_if(recorded.begin(), recorded.end(), unnamed), recorded.end());
+  noisy.erase(std::remove_if(noisy.begin(), noisy.end(), unnamed), noisy.end());
+}
+
 }  // namespace
 
 void addFidelityCommand(CLI::App& app, int& exit_code) {
@@ -66,6 +85,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string config, captures = "tests/data/simspark-captures", recordings = "tests/data/server-recordings",
                 noisy_runs = "tests/data/server-noisy-runs", out;
+    std::vector<std::string> only;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -75,6 +95,8 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
                   "the server recordings (set/name/ with run.cfg, server.csv, outcome.json; \"\": none)");
   cmd->add_option("--noisy-runs", args->noisy_runs,
                   "the server's noisy runs of the walks (name/ with run.cfg, outcomes.json; \"\": none)");
+  cmd->add_option("--only", args->only, "run only the recordings and noisy runs of these names (e.g. walk_Back,side_kick_left)")
+      ->delimiter(',');
   cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, &exit_code] {
@@ -84,9 +106,10 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
     const kernel::SelectedPlugin selected = kernel::selectSimulator(registry, Value::group(), group);
     const auto simulator = kernel::makeSimulator(*selected.plugin, SimulatorContext{selected.settings, 1, {}});
     // Every folder read before anything runs: a broken one is reported at once.
-    const std::vector<kernel::ServerRecording> recorded =
+    std::vector<kernel::ServerRecording> recorded =
         args->recordings.empty() ? std::vector<kernel::ServerRecording>{} : kernel::readServerRecordings(args->recordings);
-    const kernel::NoisyRunsSet noisy_runs = args->noisy_runs.empty() ? kernel::NoisyRunsSet{} : kernel::readNoisyRuns(args->noisy_runs);
+    kernel::NoisyRunsSet noisy_runs = args->noisy_runs.empty() ? kernel::NoisyRunsSet{} : kernel::readNoisyRuns(args->noisy_runs);
+    if (!args->only.empty()) keepOnly(args->only, recorded, noisy_runs.walks);
     const kernel::FidelityReport r = kernel::measureFidelity(*simulator, args->captures, args->out);
     const std::vector<kernel::RecordingFidelity> recordings = kernel::measureRecordings(recorded, registry, group);
     const std::vector<kernel::NoisyRunsFidelity> noisy = kernel::measureNoisyRuns(noisy_runs, registry, group);

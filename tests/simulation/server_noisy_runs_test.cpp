@@ -122,6 +122,13 @@ TEST(NoisyRuns, TheEndingsArePlottedTheServersBesideTheSimulated) {
             std::string::npos);
 }
 
+TEST(NoisyRuns, OnlyANameThatIsNoRecordingIsOneLineWithTheNearest) {
+  const auto r = runSkillforge("fidelity --only walk_Bak");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "skillforge: error: --only walk_Bak: no recording or noisy runs of that name (did you mean walk_Back?)\n");
+  EXPECT_EQ(r.out, "");
+}
+
 class TheTwinOnNoisyRuns : public testing::TestWithParam<std::string> {};
 
 // Each walk and kick its own test: 24 runs of 20 cycles take a few seconds on the twin.
