@@ -123,7 +123,9 @@ TEST(NoisyRuns, TheEndingsArePlottedTheServersBesideTheSimulated) {
 }
 
 TEST(NoisyRuns, OnlyANameThatIsNoRecordingIsOneLineWithTheNearest) {
-  const auto r = runSkillforge("fidelity --only walk_Bak");
+  const std::string data = std::string(kSourceDir) + "/tests/data/";
+  const auto r = runSkillforge("fidelity --recordings '" + data + "server-recordings' --noisy-runs '" + data +
+                               "server-noisy-runs' --only walk_Bak");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "skillforge: error: --only walk_Bak: no recording or noisy runs of that name (did you mean walk_Back?)\n");
   EXPECT_EQ(r.out, "");
