@@ -203,8 +203,8 @@ void writeEndingsPlot(const NoisyRunsFidelity& walk, const std::string& simulate
   // A kick is where its ball went; a walk where the agent did.
   const bool kick = std::max(walk.server.mean_ball_distance_m, walk.simulated.mean_ball_distance_m) >= 0.10;
   Chart chart;
-  chart.title = walk.name + ": where " + (kick ? "the ball" : "the agent") + " ended in " +
-                std::to_string(walk.server_runs.size()) + " runs, each beamed a little off";
+  chart.title = walk.name + ": where " + (kick ? "the ball" : "the agent") + " ended (" +
+                std::to_string(walk.server_runs.size()) + " runs, each beamed a little off)";
   chart.x_label = kick ? "ball displacement x (m)" : "displacement x (m)";
   chart.y_label = kick ? "ball displacement y (m)" : "displacement y (m)";
   const auto add = [&](const std::vector<ExperimentOutcome>& runs, bool fell, const std::string& label, const char* colour) {
@@ -220,7 +220,7 @@ void writeEndingsPlot(const NoisyRunsFidelity& walk, const std::string& simulate
   add(walk.server_runs, true, "server: fell", "#9467bd");
   add(walk.simulated_runs, true, simulated_label + ": fell", "#d62728");
   std::ofstream out(file);
-  out << renderSvg(chart, 640, 480);
+  out << renderSvg(chart, 820, 520);
   if (!out) throw InputError(file.string() + ": cannot write the plot");
 }
 

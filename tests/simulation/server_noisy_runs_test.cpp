@@ -110,7 +110,7 @@ TEST(NoisyRuns, TheEndingsArePlottedTheServersBesideTheSimulated) {
   kernel::writeEndingsPlot(walk, "ode", file);
   std::ifstream in(file);
   const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(svg.find("walk_x: where the agent ended in 2 runs"), std::string::npos);
+  EXPECT_NE(svg.find("walk_x: where the agent ended (2 runs"), std::string::npos);
   EXPECT_NE(svg.find("server: stood"), std::string::npos);
   EXPECT_NE(svg.find("ode: fell"), std::string::npos);
   EXPECT_EQ(svg.find("server: fell"), std::string::npos);  // no series for what did not happen
