@@ -118,46 +118,61 @@ Spread spreadOf(const std::vector<ExperimentOutcome>& runs) {
   return s;
 }
 
-std::vector<std::string> spreadMisses(const Spread& server, const Spread& simulated) {
-  std::vector<std::string> misses;
+namespace {
+
+// The standard error of the difference of two means, from each side's sd and count.
+double differenceError(double sd_a, int n_a, double sd_b, int n_b) {
+  return std::sqrt(sd_a * sd_a / std::max(n_a, 1) + sd_b * sd_b / std::max(n_b, 1));
+}
+
+void fallMisses(const Spread& server, const Spread& simulated, std::vector<std::string>& misses) {
   const double p_server = static_cast<double>(server.falls) / std::max(server.runs, 1);
   const double p_simulated = static_cast<double>(simulated.falls) / std::max(simulated.runs, 1);
   const double p = static_cast<double>(server.falls + simulated.falls) / std::max(server.runs + simulated.runs, 1);
-  const double fall_se = std::sqrt(p * (1 - p) * (1.0 / std::max(server.runs, 1) + 1.0 / std::max(simulated.runs, 1)));
-  if (std::abs(p_simulated - p_server) > 2 * fall_se + 1.0 / std::max(server.runs, 1))
+  const double se = std::sqrt(p * (1 - p) * (1.0 / std::max(server.runs, 1) + 1.0 / std::max(simulated.runs, 1)));
+  if (std::abs(p_simulated - p_server) > 2 * se + 1.0 / std::max(server.runs, 1))
     misses.push_back("falls in " + std::to_string(simulated.falls) + " of " + std::to_string(simulated.runs) +
                      " runs against the server's " + std::to_string(server.falls) + " of " + std::to_string(server.runs));
-  if (std::max(server.mean_ball_distance_m, simulated.mean_ball_distance_m) >= 0.10) {
-    const double ball_se = std::sqrt(server.sd_ball_distance_m * server.sd_ball_distance_m / std::max(server.runs, 1) +
-                                     simulated.sd_ball_distance_m * simulated.sd_ball_distance_m / std::max(simulated.runs, 1));
-    if (std::abs(simulated.mean_ball_distance_m - server.mean_ball_distance_m) >
-        std::max({0.10 * server.mean_ball_distance_m, 0.15, 2 * ball_se}))
-      misses.push_back("mean ball distance " + number(simulated.mean_ball_distance_m, 3) + " m against " +
-                       number(server.mean_ball_distance_m, 3) + " m");
-    if (!spreadsAgree(server.sd_ball_distance_m, simulated.sd_ball_distance_m, 0.15))
-      misses.push_back("ball distance spread " + number(simulated.sd_ball_distance_m, 3) + " m against " +
-                       number(server.sd_ball_distance_m, 3) + " m");
-  }
-  const int n_server = server.runs - server.falls, n_simulated = simulated.runs - simulated.falls;
-  if (n_server < 3 || n_simulated < 3) return misses;
+}
 
-  const double dx = simulated.mean_displacement_m.x - server.mean_displacement_m.x;
-  const double dy = simulated.mean_displacement_m.y - server.mean_displacement_m.y;
-  const double displacement_se = std::sqrt(server.sd_displacement_m * server.sd_displacement_m / n_server +
-                                           simulated.sd_displacement_m * simulated.sd_displacement_m / n_simulated);
-  const double server_length = std::hypot(server.mean_displacement_m.x, server.mean_displacement_m.y);
-  if (std::hypot(dx, dy) > std::max({0.10 * server_length, 0.10, 2 * displacement_se}))
-    misses.push_back("mean displacement off by " + number(std::hypot(dx, dy), 3) + " m (of " + number(server_length, 3) + " m)");
+void ballMisses(const Spread& server, const Spread& simulated, std::vector<std::string>& misses) {
+  if (std::max(server.mean_ball_distance_m, simulated.mean_ball_distance_m) < 0.10) return;  // no kick
+  const double se = differenceError(server.sd_ball_distance_m, server.runs, simulated.sd_ball_distance_m, simulated.runs);
+  if (std::abs(simulated.mean_ball_distance_m - server.mean_ball_distance_m) >
+      std::max({0.10 * server.mean_ball_distance_m, 0.15, 2 * se}))
+    misses.push_back("mean ball distance " + number(simulated.mean_ball_distance_m, 3) + " m against " +
+                     number(server.mean_ball_distance_m, 3) + " m");
+  if (!spreadsAgree(server.sd_ball_distance_m, simulated.sd_ball_distance_m, 0.15))
+    misses.push_back("ball distance spread " + number(simulated.sd_ball_distance_m, 3) + " m against " +
+                     number(server.sd_ball_distance_m, 3) + " m");
+}
+
+void endingMisses(const Spread& server, const Spread& simulated, std::vector<std::string>& misses) {
+  const int n_server = server.runs - server.falls, n_simulated = simulated.runs - simulated.falls;
+  if (n_server < 3 || n_simulated < 3) return;
+  const double d = std::hypot(simulated.mean_displacement_m.x - server.mean_displacement_m.x,
+                              simulated.mean_displacement_m.y - server.mean_displacement_m.y);
+  const double length = std::hypot(server.mean_displacement_m.x, server.mean_displacement_m.y);
+  const double d_se = differenceError(server.sd_displacement_m, n_server, simulated.sd_displacement_m, n_simulated);
+  if (d > std::max({0.10 * length, 0.10, 2 * d_se}))
+    misses.push_back("mean displacement off by " + number(d, 3) + " m (of " + number(length, 3) + " m)");
   if (!spreadsAgree(server.sd_displacement_m, simulated.sd_displacement_m, 0.03))
     misses.push_back("displacement spread " + number(simulated.sd_displacement_m, 3) + " m against " +
                      number(server.sd_displacement_m, 3) + " m");
-
-  const double turn_se = std::sqrt(server.sd_turn_deg * server.sd_turn_deg / n_server +
-                                   simulated.sd_turn_deg * simulated.sd_turn_deg / n_simulated);
-  const double dturn = simulated.mean_turn_deg - server.mean_turn_deg;
-  if (std::abs(dturn) > std::max(15.0, 2 * turn_se)) misses.push_back("mean turn off by " + number(dturn, 1) + " deg");
+  const double turn = simulated.mean_turn_deg - server.mean_turn_deg;
+  if (std::abs(turn) > std::max(15.0, 2 * differenceError(server.sd_turn_deg, n_server, simulated.sd_turn_deg, n_simulated)))
+    misses.push_back("mean turn off by " + number(turn, 1) + " deg");
   if (!spreadsAgree(server.sd_turn_deg, simulated.sd_turn_deg, 3.0))
     misses.push_back("turn spread " + number(simulated.sd_turn_deg, 1) + " deg against " + number(server.sd_turn_deg, 1) + " deg");
+}
+
+}  // namespace
+
+std::vector<std::string> spreadMisses(const Spread& server, const Spread& simulated) {
+  std::vector<std::string> misses;
+  fallMisses(server, simulated, misses);
+  ballMisses(server, simulated, misses);
+  endingMisses(server, simulated, misses);
   return misses;
 }
 
