@@ -1,9 +1,13 @@
 #include "tools/noisy_runs.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include "core/config_file.hpp"
 #include "experiment/experiment_json.hpp"
@@ -181,21 +185,45 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
   Value group = simulator.value_or(Value::group());
   group.set("beamNoise", set.beam_noise_m);
   group.set("beamAngleNoise", set.beam_angle_noise_deg);
+  // Every config is read here, so a broken one stops the measurement before anything runs; the
+  // walks then run on every core, each on a simulator of its own (as an optimization's threads
+  // do), each walk's runs seeded as one serial run would seed them.
+  std::vector<std::unique_ptr<RunJob>> jobs;
+  for (const NoisyRuns& walk : set.walks)
+    jobs.push_back(std::make_unique<RunJob>(walk.config, registry, std::nullopt,
+                                            ExperimentOverrides{group, {}, static_cast<int>(walk.server.size())}));
+  std::vector<std::vector<ExperimentOutcome>> simulated(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) try {
+        simulated[i] = jobs[i]->run();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size()); ++t)
+    workers.emplace_back(work);
+  work();
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+
   std::vector<NoisyRunsFidelity> out;
-  for (const NoisyRuns& walk : set.walks) {
-    const RunJob job(walk.config, registry, std::nullopt, {group, {}, static_cast<int>(walk.server.size())});
-    const std::vector<ExperimentOutcome> simulated = job.run();
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const NoisyRuns& walk = set.walks[i];
     NoisyRunsFidelity r;
     r.name = walk.name;
     r.server_runs = walk.server;
-    r.simulated_runs = simulated;
+    r.simulated_runs = simulated[i];
     r.server = spreadOf(walk.server);
-    r.simulated = spreadOf(simulated);
+    r.simulated = spreadOf(simulated[i]);
     r.misses = spreadMisses(r.server, r.simulated);
-    // A run the simulator could not finish is a miss of its own; the other walks still run.
-    for (std::size_t k = 0; k < simulated.size(); ++k)
-      if (!simulated[k].failure.empty()) {
-        r.misses.insert(r.misses.begin(), "run " + std::to_string(k) + " failed: " + simulated[k].failure);
+    // A run the simulator could not finish is a miss of its own; the other walks still count.
+    for (std::size_t k = 0; k < simulated[i].size(); ++k)
+      if (!simulated[i][k].failure.empty()) {
+        r.misses.insert(r.misses.begin(), "run " + std::to_string(k) + " failed: " + simulated[i][k].failure);
         break;
       }
     out.push_back(std::move(r));

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/plugin_registry.hpp"
+#include "experiment/experiment_json.hpp"
 #include "run_command.hpp"
 #include "tools/noisy_runs.hpp"
 
@@ -129,6 +130,30 @@ TEST(NoisyRuns, OnlyANameThatIsNoRecordingIsOneLineWithTheNearest) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "skillforge: error: --only walk_Bak: no recording or noisy runs of that name (did you mean walk_Back?)\n");
   EXPECT_EQ(r.out, "");
+}
+
+// The walks run on every core at once: each must come out as it does alone.
+TEST(NoisyRuns, MeasuredTogetherEachComesOutAsAlone) {
+#ifndef SKILLFORGE_HAVE_ODE_PLUGIN
+  GTEST_SKIP() << "the ode simulator is not built (apt install libode-dev)";
+#endif
+  kernel::NoisyRunsSet both = kernel::readNoisyRuns(kNoisyRuns);
+  both.walks.erase(std::remove_if(both.walks.begin(), both.walks.end(),
+                                  [](const kernel::NoisyRuns& w) { return w.name != "forward_kick_right" && w.name != "side_kick_left"; }),
+                   both.walks.end());
+  ASSERT_EQ(both.walks.size(), 2u);
+  kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
+  Value twin = Value::group();
+  twin.set("name", Value("ode"));
+  const auto together = kernel::measureNoisyRuns(both, registry, twin);
+  for (std::size_t i = 0; i < 2; ++i) {
+    kernel::NoisyRunsSet one = both;
+    one.walks = {both.walks[i]};
+    const auto alone = kernel::measureNoisyRuns(one, registry, twin);
+    ASSERT_EQ(alone[0].simulated_runs.size(), together[i].simulated_runs.size());
+    for (std::size_t k = 0; k < alone[0].simulated_runs.size(); ++k)
+      EXPECT_EQ(kernel::toJson(alone[0].simulated_runs[k]), kernel::toJson(together[i].simulated_runs[k])) << both.walks[i].name << " run " << k;
+  }
 }
 
 class TheTwinOnNoisyRuns : public testing::TestWithParam<std::string> {};
