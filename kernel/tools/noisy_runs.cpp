@@ -1,19 +1,17 @@
 #include "tools/noisy_runs.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 #include "core/config_file.hpp"
 #include "experiment/experiment_json.hpp"
 #include "optimization/run_job.hpp"
 #include "report/svg_chart.hpp"
 #include "skillforge/error.hpp"
+#include "tools/every_core.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;
@@ -193,22 +191,7 @@ std::vector<NoisyRunsFidelity> measureNoisyRuns(const NoisyRunsSet& set, PluginR
     jobs.push_back(std::make_unique<RunJob>(walk.config, registry, std::nullopt,
                                             ExperimentOverrides{group, {}, static_cast<int>(walk.server.size())}));
   std::vector<std::vector<ExperimentOutcome>> simulated(jobs.size());
-  std::vector<std::exception_ptr> errors(jobs.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) try {
-        simulated[i] = jobs[i]->run();
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned t = 1; t < std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size()); ++t)
-    workers.emplace_back(work);
-  work();
-  for (std::thread& w : workers) w.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  onEveryCore(jobs.size(), [&](std::size_t i) { simulated[i] = jobs[i]->run(); });
 
   std::vector<NoisyRunsFidelity> out;
   for (std::size_t i = 0; i < jobs.size(); ++i) {

@@ -1,10 +1,12 @@
 #include "tools/recording_fidelity.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "experiment/experiment_json.hpp"
 #include "optimization/run_job.hpp"
+#include "tools/every_core.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -67,11 +69,20 @@ const char* toString(RecordingKind kind) {
 
 std::vector<RecordingFidelity> measureRecordings(const std::vector<ServerRecording>& recordings, PluginRegistry& registry,
                                                  const std::optional<Value>& simulator) {
+  // Every config read first (a broken one stops it before anything runs), then every recording
+  // on every core, a simulator each.
+  std::vector<std::unique_ptr<RunJob>> jobs;
+  for (const ServerRecording& recording : recordings)
+    jobs.push_back(std::make_unique<RunJob>(recording.config, registry, std::nullopt, ExperimentOverrides{simulator, {}, {}}));
+  std::vector<ExperimentRecording> recorded(jobs.size());
+  onEveryCore(jobs.size(), [&](std::size_t i) {
+    const auto sim = jobs[i]->setup().makeSimulator(jobs[i]->seed());
+    recorded[i] = recordExperiment(jobs[i]->setup(), *sim, RunJob::experimentSeed(jobs[i]->seed(), 0));
+  });
   std::vector<RecordingFidelity> out;
-  for (const ServerRecording& recording : recordings) {
-    RunJob job(recording.config, registry, std::nullopt, {simulator, {}, {}});
-    const auto sim = job.setup().makeSimulator(job.seed());
-    const ExperimentRecording simulated = recordExperiment(job.setup(), *sim, RunJob::experimentSeed(job.seed(), 0));
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    const ServerRecording& recording = recordings[i];
+    const ExperimentRecording& simulated = recorded[i];
     RecordingFidelity r;
     r.name = recording.name;
     r.set = recording.set;
