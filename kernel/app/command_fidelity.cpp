@@ -1,6 +1,7 @@
 // skillforge fidelity [--simulator CONFIG] [--captures DIR] [--recordings DIR] [--noisy-runs DIR]
-// [--out DIR] [--json]: replay the official server's captures on a simulator, run its recordings'
-// configs there, and its noisy runs' as often, and report how closely it follows the server.
+// [--only NAME,...] [--out DIR] [--json]: replay the official server's captures on a simulator, run
+// its recordings' configs there, and its noisy runs' as often, and report how closely it follows
+// the server.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -71,7 +72,7 @@ void keepOnly(const std::vector<std::string>& names, std::vector<kernel::ServerR
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       const std::string nearest = kernel::nearestName(name, known);
       throw InputError("--only " + name + ": no recording or noisy runs of that name" +
-                       (nearest.empty() ? std::string(" (skillforge fidelity lists them)") : " (did you mean " + nearest + "?)"));
+                       (nearest.empty() ? std::string(" (skillforge fidelity without --only names them all)") : " (did you mean " + nearest + "?)"));
     }
   const auto unnamed = [&names](const auto& item) { return std::find(names.begin(), names.end(), item.name) == names.end(); };
   recorded.erase(std::remove_if(recorded.begin(), recorded.end(), unnamed), recorded.end());
@@ -94,7 +95,7 @@ void addFidelityCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--recordings", args->recordings,
                   "the server recordings (set/name/ with run.cfg, server.csv, outcome.json; \"\": none)");
   cmd->add_option("--noisy-runs", args->noisy_runs,
-                  "the server's noisy runs of the walks (name/ with run.cfg, outcomes.json; \"\": none)");
+                  "the server's noisy runs of the walks and kicks (name/ with run.cfg, outcomes.json; \"\": none)");
   cmd->add_option("--only", args->only, "run only the recordings and noisy runs of these names (e.g. walk_Back,side_kick_left)")
       ->delimiter(',');
   cmd->add_option("--out", args->out, "write overlay plots (SVG) of recorded and simulated signals, and motion.csv, here");
