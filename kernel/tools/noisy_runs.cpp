@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "core/config_file.hpp"
-#include "experiment/experiment_json.hpp"
 #include "optimization/run_job.hpp"
 #include "report/svg_chart.hpp"
 #include "skillforge/error.hpp"
 #include "tools/every_core.hpp"
+#include "tools/server_recording.hpp"
 
 namespace skillforge::kernel {
 namespace fs = std::filesystem;
@@ -22,21 +22,6 @@ double noiseSetting(const Value& simulator, const char* key, const fs::path& fil
   if (!v || !v->isNumber())
     throw InputError(file.string() + ": simulator." + key + " is missing: the noisy runs need the beam noise they were recorded with");
   return v->asFloat();
-}
-
-std::vector<ExperimentOutcome> readOutcomes(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the server's runs (record.sh writes them)");
-  nlohmann::json all;
-  try {
-    all = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(file.string() + ": not JSON: " + e.what());
-  }
-  if (!all.is_array() || all.empty()) throw InputError(file.string() + ": no experiment in it");
-  std::vector<ExperimentOutcome> out;
-  for (const nlohmann::json& e : all) out.push_back(experimentFromJson(e, file.string()));
-  return out;
 }
 
 std::string number(double v, int precision) {
@@ -83,7 +68,7 @@ NoisyRunsSet readNoisyRuns(const fs::path& dir) {
     walk.name = folder.path().filename().string();
     walk.config = folder.path() / "run.cfg";
     if (!fs::exists(walk.config)) throw InputError(walk.config.string() + ": noisy server runs need their run.cfg");
-    walk.server = readOutcomes(folder.path() / "outcomes.json");
+    walk.server = readOutcomes(folder.path() / "outcomes.json", "cannot read the server's runs (record.sh writes them)");
     set.walks.push_back(std::move(walk));
   }
   std::sort(set.walks.begin(), set.walks.end(), [](const NoisyRuns& a, const NoisyRuns& b) { return a.name < b.name; });

@@ -60,6 +60,21 @@ ExperimentRecording readTrace(const fs::path& csv) {
   return r;
 }
 
+std::vector<ExperimentOutcome> readOutcomes(const fs::path& json, const std::string& unreadable) {
+  std::ifstream in(json);
+  if (!in) throw InputError(json.string() + ": " + unreadable);
+  nlohmann::json all;
+  try {
+    all = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(json.string() + ": not JSON: " + e.what());
+  }
+  if (!all.is_array() || all.empty()) throw InputError(json.string() + ": no experiment in it");
+  std::vector<ExperimentOutcome> out;
+  for (const nlohmann::json& e : all) out.push_back(experimentFromJson(e, json.string()));
+  return out;
+}
+
 std::vector<ServerRecording> readServerRecordings(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such folder of server recordings");
   std::vector<ServerRecording> out;
@@ -73,17 +88,8 @@ std::vector<ServerRecording> readServerRecordings(const fs::path& dir) {
       r.config = folder.path() / "run.cfg";
       if (!fs::exists(r.config)) throw InputError(r.config.string() + ": a server recording needs its run.cfg");
       r.server = readTrace(folder.path() / "server.csv");
-      const fs::path outcome = folder.path() / "outcome.json";
-      std::ifstream in(outcome);
-      if (!in) throw InputError(outcome.string() + ": cannot read the recording's outcome (record.sh writes it)");
-      nlohmann::json all;
-      try {
-        all = nlohmann::json::parse(in);
-      } catch (const std::exception& e) {
-        throw InputError(outcome.string() + ": not JSON: " + e.what());
-      }
-      if (!all.is_array() || all.empty()) throw InputError(outcome.string() + ": no experiment in it");
-      r.server.data = experimentFromJson(all.at(0), outcome.string());
+      r.server.data =
+          readOutcomes(folder.path() / "outcome.json", "cannot read the recording's outcome (record.sh writes it)").at(0);
       out.push_back(std::move(r));
     }
   }

@@ -28,4 +28,8 @@ std::vector<ServerRecording> readServerRecordings(const std::filesystem::path& d
 // One trace as `skillforge run --trace` wrote it: every cycle's joint angles and ground truth.
 ExperimentRecording readTrace(const std::filesystem::path& csv);
 
+// The experiments `skillforge run --json` printed to `json` (at least one). Throws InputError
+// naming the file; `unreadable` ends the line when the file cannot be read (what writes it).
+std::vector<ExperimentOutcome> readOutcomes(const std::filesystem::path& json, const std::string& unreadable);
+
 }  // namespace skillforge::kernel

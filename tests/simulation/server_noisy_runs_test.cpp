@@ -18,6 +18,21 @@ namespace {
 
 const std::string kNoisyRuns = std::string(kSourceDir) + "/tests/data/server-noisy-runs";
 
+// The recorded noisy runs of these walks and kicks only.
+kernel::NoisyRunsSet noisyRunsOf(const std::set<std::string>& names) {
+  kernel::NoisyRunsSet set = kernel::readNoisyRuns(kNoisyRuns);
+  set.walks.erase(std::remove_if(set.walks.begin(), set.walks.end(), [&](const kernel::NoisyRuns& w) { return !names.count(w.name); }),
+                  set.walks.end());
+  return set;
+}
+
+std::vector<kernel::NoisyRunsFidelity> onTheTwin(const kernel::NoisyRunsSet& set) {
+  kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
+  Value twin = Value::group();
+  twin.set("name", Value("ode"));
+  return kernel::measureNoisyRuns(set, registry, twin);
+}
+
 kernel::Spread spread(int falls, double x, double sd_displacement, double turn, double sd_turn) {
   kernel::Spread s;
   s.runs = 24;
@@ -137,19 +152,13 @@ TEST(NoisyRuns, MeasuredTogetherEachComesOutAsAlone) {
 #ifndef SKILLFORGE_HAVE_ODE_PLUGIN
   GTEST_SKIP() << "the ode simulator is not built (apt install libode-dev)";
 #endif
-  kernel::NoisyRunsSet both = kernel::readNoisyRuns(kNoisyRuns);
-  both.walks.erase(std::remove_if(both.walks.begin(), both.walks.end(),
-                                  [](const kernel::NoisyRuns& w) { return w.name != "forward_kick_right" && w.name != "side_kick_left"; }),
-                   both.walks.end());
+  const kernel::NoisyRunsSet both = noisyRunsOf({"forward_kick_right", "side_kick_left"});
   ASSERT_EQ(both.walks.size(), 2u);
-  kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
-  Value twin = Value::group();
-  twin.set("name", Value("ode"));
-  const auto together = kernel::measureNoisyRuns(both, registry, twin);
+  const auto together = onTheTwin(both);
   for (std::size_t i = 0; i < 2; ++i) {
     kernel::NoisyRunsSet one = both;
     one.walks = {both.walks[i]};
-    const auto alone = kernel::measureNoisyRuns(one, registry, twin);
+    const auto alone = onTheTwin(one);
     ASSERT_EQ(alone[0].simulated_runs.size(), together[i].simulated_runs.size());
     for (std::size_t k = 0; k < alone[0].simulated_runs.size(); ++k)
       EXPECT_EQ(kernel::toJson(alone[0].simulated_runs[k]), kernel::toJson(together[i].simulated_runs[k])) << both.walks[i].name << " run " << k;
@@ -163,14 +172,9 @@ TEST_P(TheTwinOnNoisyRuns, FallsAndEndingsSpreadAsTheServers) {
 #ifndef SKILLFORGE_HAVE_ODE_PLUGIN
   GTEST_SKIP() << "the ode simulator is not built (apt install libode-dev)";
 #endif
-  kernel::NoisyRunsSet set = kernel::readNoisyRuns(kNoisyRuns);
-  set.walks.erase(std::remove_if(set.walks.begin(), set.walks.end(), [](const kernel::NoisyRuns& w) { return w.name != GetParam(); }),
-                  set.walks.end());
+  const kernel::NoisyRunsSet set = noisyRunsOf({GetParam()});
   ASSERT_EQ(set.walks.size(), 1u);
-  kernel::PluginRegistry registry({std::filesystem::path(kPluginDir)});
-  Value twin = Value::group();
-  twin.set("name", Value("ode"));
-  const auto results = kernel::measureNoisyRuns(set, registry, twin);
+  const auto results = onTheTwin(set);
   ASSERT_EQ(results.size(), 1u);
   std::string misses;
   for (const auto& m : results[0].misses) misses += m + "; ";
