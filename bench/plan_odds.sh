@@ -5,12 +5,18 @@
 # run says little: the odds over seeds are what to compare when a walk or a domain changes.
 #   bench/plan_odds.sh SIMULATOR_FILE SEEDS CONFIG... [--build DIR] [--keep DIR]
 #   bench/plan_odds.sh configs/simulation/ode_beam_noise.cfg 12 configs/plan_exp*_simspark.cfg
+# SEEDS is N (seeds 1..N) or FIRST-LAST (more runs to add to an earlier tally: 25-48).
 # --keep DIR keeps each run's JSON as DIR/<config>_<seed>.json (scripts/lead_ins_from_plans.py reads them).
 # (the server's simulator files need /opt/rcssserver3d/bin on PATH; the JSON is read with python3.)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 3 ] || { echo "usage: bench/plan_odds.sh SIMULATOR_FILE SEEDS CONFIG... [--build DIR] [--keep DIR]" >&2; exit 2; }
+[ $# -ge 3 ] || { echo "usage: bench/plan_odds.sh SIMULATOR_FILE SEEDS(N or FIRST-LAST) CONFIG... [--build DIR] [--keep DIR]" >&2; exit 2; }
 simulator=$1 seeds=$2; shift 2
+case $seeds in
+  *-*) first=${seeds%-*} last=${seeds#*-} ;;
+  *) first=1 last=$seeds ;;
+esac
+[[ $first =~ ^[0-9]+$ && $last =~ ^[0-9]+$ ]] || { echo "bench/plan_odds.sh: SEEDS is N or FIRST-LAST, not $seeds" >&2; exit 2; }
 build=$root/build keep="" configs=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -42,7 +48,7 @@ export -f run_one
 export build simulator out keep
 
 for config in "${configs[@]}"; do
-  for seed in $(seq 1 "$seeds"); do echo "$config $seed"; done
+  for seed in $(seq "$first" "$last"); do echo "$config $seed"; done
 done | xargs -P 2 -n 2 bash -c 'run_one "$0" "$1"'
 cat "$out"/*.line | sort -k1,1 -k2,2n | tee "$out/runs"
 echo "config: reached of runs (falls)"; echo "falls in: $(awk '$4 == "yes" { print $6 }' "$out/runs" | sort | uniq -c | tr -s ' ' | paste -sd,)"
