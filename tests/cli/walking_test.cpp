@@ -74,7 +74,7 @@ TEST(Walking, TheServersWalksWalkOnSimbodyToo) {
   for (const std::string action : {"FrontS", "Front", "FrontF", "Back", "SideWalkLeft", "SideWalkRight", "RotLeft", "RotRight", "RotLeftS", "RotRightS"})
     for (const Walked& w : walk(action, WalkSet::Server)) {
       EXPECT_FALSE(w.fell) << action;
-      if (action == "FrontF") EXPECT_GT(w.forward_m_s, 0.15) << action;  // 0.37 m/s on the server
+      if (action == "FrontF") EXPECT_GT(w.forward_m_s, 0.15) << action;  // 0.38 m/s on the server
       if (action == "Back") EXPECT_LT(w.forward_m_s, -0.05) << action;
       if (action == "RotLeft") EXPECT_GT(w.turn_deg_s, 20) << action;
       // The server turns it at 66 deg/s; Simbody at 9-35 (its floor does not hold this turn).
