@@ -183,7 +183,7 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
 // bench/plan_odds.sh measures: at least 3 of the 8 reach the goal without a fall (at the measured
 // odds a change that keeps them fails it 1 time in 50), and no run passes within 0.5 m of an
 // obstacle's centre.
-TEST(RealServer, MostRunsOfExperimentFourReachTheGoalPastTheObstacles) {
+TEST(RealServer, NoisyRunsOfExperimentFourReachTheGoalPastTheObstacles) {
   REQUIRE_REAL_SERVER();
   const auto dir = testDir();
   const auto execute = [&](int seed) {
@@ -193,6 +193,7 @@ TEST(RealServer, MostRunsOfExperimentFourReachTheGoalPastTheObstacles) {
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: executed, the goal not reached
     const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
     EXPECT_EQ(e["reached_goal"].get<bool>(), r.exit_code == 0) << e.dump();
+    EXPECT_EQ(server.running(), 0);
     return e;
   };
   int reached = 0;
