@@ -47,32 +47,35 @@ TEST(ServerRecordings, TheTwinHoldsOnEveryValidationRecording) {
     const auto& r = results[i];
     if (r.misses.empty()) continue;
     std::string misses;
-    for (const auto& m : r.misses) misses += m + "; ";
-    // A probe or a kick holds exactly. A walk of 20 cycles is chaotic: a micrometre in the first
-    // pose, finer than the server's print, can end it elsewhere or, for a marginal walk, fell
-    // it (docs/twin.md). It holds if the server's ending is one of the twin's under beams off
-    // by a micrometre: its fall or stand among theirs, its displacement and turn inside theirs.
-    EXPECT_EQ(r.kind, kernel::RecordingKind::Walk) << r.name << ": " << misses;
-    if (r.kind != kernel::RecordingKind::Walk) continue;
-    const auto micro = writeConfig(testDir(), "micro_" + r.name + ".cfg", "simulator = { name = \"ode\"; beamNoise = 0.000001; };\n");
-    const auto run = runSkillforge("run '" + validation[i].config.string() + "' --simulator '" + micro +
-                                   "' --experiments 24 --json");
-    ASSERT_LE(run.exit_code, 1) << run.err;
-    bool fell_too = false;
-    double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9, turn_lo = 1e9, turn_hi = -1e9;
-    const nlohmann::json all = nlohmann::json::parse(run.out);
-    for (const nlohmann::json& e : all) {
-      fell_too = fell_too || e["fell"].get<bool>() == r.server.fell;
-      const double x = e["agent_displacement_m"]["x"].get<double>(), y = e["agent_displacement_m"]["y"].get<double>();
-      const double turn = e["agent_turn_deg"].get<double>();
-      x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
-      turn_lo = std::min(turn_lo, turn), turn_hi = std::max(turn_hi, turn);
+    for (const auto& m : r.misses) misses += (misses.empty() ? "" : "; ") + m;
+    // Every recording holds, the walks too (docs/fidelity.md: 34 of 34). A walk of 20 cycles can
+    // be chaotic: a micrometre in the first pose, finer than the server's print, can end it
+    // elsewhere (docs/twin.md), which no model short of a bit-exact one predicts. So a walk that
+    // misses is also run 24 times beamed a micrometre off, to say which it is: a walk that has
+    // turned chaotic (the server's ending among the twin's; make it steadier, as FrontF and Back
+    // were: docs/walking.md) or a twin that is wrong.
+    std::string diagnosis;
+    if (r.kind == kernel::RecordingKind::Walk) {
+      const auto micro = writeConfig(testDir(), "micro_" + r.name + ".cfg", "simulator = { name = \"ode\"; beamNoise = 0.000001; };\n");
+      const auto run = runSkillforge("run '" + validation[i].config.string() + "' --simulator '" + micro +
+                                     "' --experiments 24 --json");
+      ASSERT_LE(run.exit_code, 1) << run.err;
+      bool fell_too = false;
+      double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9, turn_lo = 1e9, turn_hi = -1e9;
+      for (const nlohmann::json& e : nlohmann::json::parse(run.out)) {
+        fell_too = fell_too || e["fell"].get<bool>() == r.server.fell;
+        const double x = e["agent_displacement_m"]["x"].get<double>(), y = e["agent_displacement_m"]["y"].get<double>();
+        const double turn = e["agent_turn_deg"].get<double>();
+        x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+        turn_lo = std::min(turn_lo, turn), turn_hi = std::max(turn_hi, turn);
+      }
+      const Vec3 d = r.server.agent_displacement_m;
+      const bool among = fell_too && d.x > x_lo - 0.1 && d.x < x_hi + 0.1 && d.y > y_lo - 0.1 && d.y < y_hi + 0.1 &&
+                         r.server.agent_turn_deg > turn_lo - 15 && r.server.agent_turn_deg < turn_hi + 15;
+      diagnosis = among ? " (the server's ending is among the twin's runs beamed a micrometre off: the walk is chaotic)"
+                        : " (nor is the server's ending among the twin's runs beamed a micrometre off)";
     }
-    EXPECT_TRUE(fell_too) << r.name << ": " << misses;
-    const Vec3 d = r.server.agent_displacement_m;
-    EXPECT_TRUE(d.x > x_lo - 0.1 && d.x < x_hi + 0.1 && d.y > y_lo - 0.1 && d.y < y_hi + 0.1) << r.name << ": " << misses;
-    EXPECT_TRUE(r.server.agent_turn_deg > turn_lo - 15 && r.server.agent_turn_deg < turn_hi + 15)
-        << r.name << ": " << misses;
+    ADD_FAILURE() << r.name << ": " << misses << diagnosis;
   }
 }
 
