@@ -191,9 +191,14 @@ TEST(RealServer, NoisyRunsOfExperimentFourReachTheGoalPastTheObstacles) {
     const CommandResult r = runSkillforge("plan " + shipped("plan_exp4_simspark.cfg") + " --execute --json --seed " +
                                           std::to_string(seed) + server.option());
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: executed, the goal not reached
-    const nlohmann::json e = nlohmann::json::parse(r.out).at("execution");
-    EXPECT_EQ(e["reached_goal"].get<bool>(), r.exit_code == 0) << e.dump();
     EXPECT_EQ(server.running(), 0);
+    const nlohmann::json all = nlohmann::json::parse(r.out, nullptr, false);
+    if (all.is_discarded() || !all.contains("execution")) {
+      ADD_FAILURE() << "seed " << seed << ": not the JSON of an execution: " << r.out << r.err;
+      return nlohmann::json{{"reached_goal", false}, {"fell", false}, {"min_obstacle_distance_m", 1.0}, {"failure", "no JSON"}};
+    }
+    const nlohmann::json& e = all["execution"];
+    EXPECT_EQ(e["reached_goal"].get<bool>(), r.exit_code == 0) << e.dump();
     return e;
   };
   int reached = 0;

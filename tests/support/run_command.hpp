@@ -1,6 +1,7 @@
 // Runs the real `skillforge` executable as a user would and captures what it says.
 #pragma once
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -42,11 +43,12 @@ inline std::filesystem::path testDir() {
 }
 
 // `env` is prepended to the command line ("SKILLFORGE_PLUGIN_PATH=/x").
+// Safe to call from several threads at once (a test may run commands side by side).
 inline CommandResult runSkillforge(const std::string& args, const std::string& env = "") {
-  static int counter = 0;
+  static std::atomic<int> counter = 0;
   const auto dir = std::filesystem::path(kTestTempDir) / "commands";
   std::filesystem::create_directories(dir);
-  // ctest runs tests in parallel processes: the pid keeps their files apart.
+  // ctest runs tests in parallel processes: the pid keeps their files apart, the counter a test's threads'.
   const std::string id = std::to_string(getpid()) + "-" + std::to_string(counter++);
   const auto out = dir / ("out" + id + ".txt");
   const auto err = dir / ("err" + id + ".txt");
