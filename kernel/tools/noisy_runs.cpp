@@ -4,13 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "core/config_file.hpp"
 #include "optimization/run_job.hpp"
 #include "report/svg_chart.hpp"
 #include "skillforge/error.hpp"
 #include "tools/every_core.hpp"
+#include "tools/miss_wording.hpp"
 #include "tools/server_recording.hpp"
 
 namespace skillforge::kernel {
@@ -22,14 +22,6 @@ double noiseSetting(const Value& simulator, const char* key, const fs::path& fil
   if (!v || !v->isNumber())
     throw InputError(file.string() + ": simulator." + key + " is missing: the noisy runs need the beam noise they were recorded with");
   return v->asFloat();
-}
-
-std::string number(double v, int precision) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << v;
-  return out.str();
 }
 
 nlohmann::ordered_json toJson(const Spread& s) {
@@ -83,7 +75,7 @@ Spread spreadOf(const std::vector<ExperimentOutcome>& runs) {
   };
   double sb = 0, sbb = 0;
   for (const ExperimentOutcome& e : runs) {
-    const double b = std::hypot(e.ball_displacement_m.x, e.ball_displacement_m.y);
+    const double b = ballDistance(e);
     sb += b, sbb += b * b;
   }
   if (s.runs > 0) s.mean_ball_distance_m = sb / s.runs, s.sd_ball_distance_m = std::sqrt(variance(sb, sbb, s.runs));
@@ -127,11 +119,11 @@ void ballMisses(const Spread& server, const Spread& simulated, std::vector<std::
   const double se = differenceError(server.sd_ball_distance_m, server.runs, simulated.sd_ball_distance_m, simulated.runs);
   if (std::abs(simulated.mean_ball_distance_m - server.mean_ball_distance_m) >
       std::max({0.10 * server.mean_ball_distance_m, 0.15, 2 * se}))
-    misses.push_back("mean ball distance " + number(simulated.mean_ball_distance_m, 3) + " m against " +
-                     number(server.mean_ball_distance_m, 3) + " m");
+    misses.push_back("mean ball distance " + fixedNumber(simulated.mean_ball_distance_m, 3) + " m against " +
+                     fixedNumber(server.mean_ball_distance_m, 3) + " m");
   if (!spreadsAgree(server.sd_ball_distance_m, simulated.sd_ball_distance_m, 0.15))
-    misses.push_back("ball distance spread " + number(simulated.sd_ball_distance_m, 3) + " m against " +
-                     number(server.sd_ball_distance_m, 3) + " m");
+    misses.push_back("ball distance spread " + fixedNumber(simulated.sd_ball_distance_m, 3) + " m against " +
+                     fixedNumber(server.sd_ball_distance_m, 3) + " m");
 }
 
 void endingMisses(const Spread& server, const Spread& simulated, std::vector<std::string>& misses) {
@@ -142,15 +134,15 @@ void endingMisses(const Spread& server, const Spread& simulated, std::vector<std
   const double length = std::hypot(server.mean_displacement_m.x, server.mean_displacement_m.y);
   const double d_se = differenceError(server.sd_displacement_m, n_server, simulated.sd_displacement_m, n_simulated);
   if (d > std::max({0.10 * length, 0.10, 2 * d_se}))
-    misses.push_back("mean displacement off by " + number(d, 3) + " m (of " + number(length, 3) + " m)");
+    misses.push_back("mean displacement off by " + fixedNumber(d, 3) + " m (of " + fixedNumber(length, 3) + " m)");
   if (!spreadsAgree(server.sd_displacement_m, simulated.sd_displacement_m, 0.03))
-    misses.push_back("displacement spread " + number(simulated.sd_displacement_m, 3) + " m against " +
-                     number(server.sd_displacement_m, 3) + " m");
+    misses.push_back("displacement spread " + fixedNumber(simulated.sd_displacement_m, 3) + " m against " +
+                     fixedNumber(server.sd_displacement_m, 3) + " m");
   const double turn = simulated.mean_turn_deg - server.mean_turn_deg;
   if (std::abs(turn) > std::max(15.0, 2 * differenceError(server.sd_turn_deg, n_server, simulated.sd_turn_deg, n_simulated)))
-    misses.push_back("mean turn off by " + number(turn, 1) + " deg");
+    misses.push_back("mean turn off by " + fixedNumber(turn, 1) + " deg");
   if (!spreadsAgree(server.sd_turn_deg, simulated.sd_turn_deg, 3.0))
-    misses.push_back("turn spread " + number(simulated.sd_turn_deg, 1) + " deg against " + number(server.sd_turn_deg, 1) + " deg");
+    misses.push_back("turn spread " + fixedNumber(simulated.sd_turn_deg, 1) + " deg against " + fixedNumber(server.sd_turn_deg, 1) + " deg");
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <memory>
-#include <sstream>
 
 #include "experiment/experiment_json.hpp"
 #include "optimization/run_job.hpp"
 #include "tools/every_core.hpp"
+#include "tools/miss_wording.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -18,16 +18,6 @@ RecordingKind kindOf(const std::string& name) {
   return RecordingKind::Probe;
 }
 
-double ballDistance(const ExperimentOutcome& d) { return std::hypot(d.ball_displacement_m.x, d.ball_displacement_m.y); }
-
-std::string number(double v, int precision = 3) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << v;
-  return out.str();
-}
-
 std::vector<std::string> missesOf(const RecordingFidelity& r) {
   std::vector<std::string> misses;
   if (r.server.fell != r.simulated.fell)
@@ -35,22 +25,22 @@ std::vector<std::string> missesOf(const RecordingFidelity& r) {
   if (r.kind == RecordingKind::Kick || r.kind == RecordingKind::BallRoll) {
     const double server = ballDistance(r.server), error = std::abs(ballDistance(r.simulated) - server);
     if (error > std::max(0.10 * server, 0.15))
-      misses.push_back("ball distance " + number(ballDistance(r.simulated)) + " m against " + number(server) + " m");
+      misses.push_back("ball distance " + fixedNumber(ballDistance(r.simulated), 3) + " m against " + fixedNumber(server, 3) + " m");
   }
   if (r.kind == RecordingKind::Walk && !r.server.fell) {  // a fallen robot's turn is its roll on the ground
     const double server = std::hypot(r.server.agent_displacement_m.x, r.server.agent_displacement_m.y);
     if (r.displacement_error_m > std::max(0.10 * server, 0.10))
-      misses.push_back("displacement off by " + number(r.displacement_error_m) + " m (of " + number(server) + " m)");
+      misses.push_back("displacement off by " + fixedNumber(r.displacement_error_m, 3) + " m (of " + fixedNumber(server, 3) + " m)");
     if (std::abs(r.difference.agent_turn_deg) > 15)
-      misses.push_back("turn off by " + number(r.difference.agent_turn_deg, 1) + " deg");
+      misses.push_back("turn off by " + fixedNumber(r.difference.agent_turn_deg, 1) + " deg");
   }
   if (r.kind == RecordingKind::Probe) {
     const std::size_t worst = r.difference.worstJoint();
     if (!(r.difference.joint_angle_rms_per_joint_deg[worst] <= 2.0))
-      misses.push_back(std::string(kJoints[worst].name) + " " + number(r.difference.joint_angle_rms_per_joint_deg[worst], 2) +
+      misses.push_back(std::string(kJoints[worst].name) + " " + fixedNumber(r.difference.joint_angle_rms_per_joint_deg[worst], 2) +
                        " deg RMS");
     if (!(r.difference.torso_height_rms_m <= 0.01))
-      misses.push_back("torso height " + number(r.difference.torso_height_rms_m, 4) + " m RMS");
+      misses.push_back("torso height " + fixedNumber(r.difference.torso_height_rms_m, 4) + " m RMS");
   }
   return misses;
 }
