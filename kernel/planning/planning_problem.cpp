@@ -108,6 +108,10 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
     }
     if (gain > 0) slowness_s_m_[std::size_t(k)] = 1 / gain;
   }
+  for (int k = 0; k < kSectors; ++k)
+    if (std::isfinite(slowness_s_m_[std::size_t(k)])) sectors_by_speed_.push_back(k);
+  std::stable_sort(sectors_by_speed_.begin(), sectors_by_speed_.end(),
+                   [&](int a, int b) { return slowness_s_m_[std::size_t(a)] < slowness_s_m_[std::size_t(b)]; });
   State start;
   start.agent = spec.start;
   start.ball = spec.ball;
@@ -298,9 +302,11 @@ double PlanningProblem::walkAndTurnTime_s(const State& s, double distance_m) con
   const double goal_heading = normalizeHeading(spec_.goal.theta_deg - bearing);
   const double half = kSector_deg / 2, tolerance = spec_.orientation_tolerance_deg;
   double least = INFINITY;
-  for (int k = 0; k < kSectors; ++k) {
+  // Fastest sectors first: once a sector's walk alone takes as long as the least so far, no
+  // slower one (its turns cost >= 0) can be less, so the rest are skipped; the least is the same.
+  for (const int k : sectors_by_speed_) {
     const double slowness = slowness_s_m_[std::size_t(k)];
-    if (!std::isfinite(slowness)) continue;
+    if (distance_m * slowness >= least) break;
     const double centre = -180 + (k + 0.5) * kSector_deg;
     const double turn = std::max(0.0, nearHeadingDifference(heading, centre) - half) +
                         std::max(0.0, nearHeadingDifference(centre, goal_heading) - tolerance - half);

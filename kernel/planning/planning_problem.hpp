@@ -121,6 +121,7 @@ class PlanningProblem final : public SearchProblem {
   // Sector k of headings relative to the bearing to the goal, [k, k + 1) x 10 degrees from
   // -180: walking with a heading in it nears the goal at most 1 / slowness_s_m_[k] m per s.
   std::vector<double> slowness_s_m_;
+  std::vector<int> sectors_by_speed_;  // the sectors one can walk in, fastest first
   bool combined_moves_ = false;  // some action both walks and turns
   // By last action (+1; 0 = none): which actions may follow it, as a class. Two states that
   // differ only in a last action of the same class have the same future: one key.

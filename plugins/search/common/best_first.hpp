@@ -47,12 +47,17 @@ class KeyTable {
     if (s.generation != generation_) s = {key, std::numeric_limits<double>::infinity(), generation_, false}, ++size_;
     return s;
   }
+  // Asks the memory for `key`'s home slot ahead of at(): a search looks up all of a state's
+  // successors, and their slots are scattered over a table larger than the caches, so fetching
+  // them together instead of one miss after another is most of a lookup's time saved.
+  void prefetch(std::uint64_t key) const { __builtin_prefetch(&slots_[home(key, slots_.size() - 1)]); }
 
  private:
   using Slots = std::vector<Slot, LargePageAllocator<Slot>>;
+  static std::size_t home(std::uint64_t key, std::size_t mask) { return (key * 0x9E3779B97F4A7C15ULL) >> 20 & mask; }
   static Slot& find(Slots& slots, std::uint64_t key, std::uint32_t generation) {
     const std::size_t mask = slots.size() - 1;
-    std::size_t i = (key * 0x9E3779B97F4A7C15ULL) >> 20 & mask;
+    std::size_t i = home(key, mask);
     while (slots[i].generation == generation && slots[i].key != key) i = (i + 1) & mask;
     return slots[i];
   }
@@ -84,6 +89,7 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
   struct Entry {
     double f, h;
     std::size_t node;
+    std::uint64_t key;  // the state's, so that the next pop's slot can be fetched ahead
     bool operator<(const Entry& o) const { return f != o.f ? f > o.f : (h != o.h ? h > o.h : node > o.node); }
   };
   const auto started = std::chrono::steady_clock::now();
@@ -95,7 +101,10 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
     std::vector<Entry, LargePageAllocator<Entry>> open;  // a binary heap (std::push_heap)
     KeyTable table;
   };
-  static thread_local Buffers buffers;
+  // Found once: a thread_local named in the loop costs a __tls_get_addr call at each use in a
+  // shared object.
+  static thread_local Buffers thread_buffers;
+  Buffers& buffers = *[]() __attribute__((noinline)) { return &thread_buffers; }();
   auto& nodes = buffers.nodes;
   auto& open = buffers.open;
   KeyTable& table = buffers.table;
@@ -109,19 +118,24 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
 
   const StateId start = problem.initial();
   nodes.push_back({start, -1, 0, 0.0, problem.heuristic(start)});
-  push({priority(0.0, nodes[0].h), nodes[0].h, 0});
+  push({priority(0.0, nodes[0].h), nodes[0].h, 0, problem.key(start)});
   table.at(problem.key(start)).g = 0.0;
 
   SearchResult result;
   result.stop = SearchStop::Exhausted;
   std::size_t nearest = 0, goal = SIZE_MAX;
   std::vector<Successor> successors;
+  std::vector<std::uint64_t> keys;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end());
     const Entry top = open.back();
     open.pop_back();
+    if (!open.empty()) {  // the next pop's node and slot, while this one is expanded
+      __builtin_prefetch(&nodes[open.front().node]);
+      table.prefetch(open.front().key);
+    }
     const Node node = nodes[top.node];
-    KeyTable::Slot& slot = table.at(problem.key(node.state));
+    KeyTable::Slot& slot = table.at(top.key);
     if (slot.closed || node.g > slot.g) continue;  // a stale entry: reached more cheaply since
     slot.closed = true;
     if (node.h < nodes[nearest].h) nearest = top.node;
@@ -142,16 +156,22 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
     ++result.expansions;
     successors.clear();
     problem.successors(node.state, successors);
+    keys.clear();
     for (const Successor& s : successors) {
+      keys.push_back(problem.key(s.state));
+      table.prefetch(keys.back());
+    }
+    for (std::size_t i = 0; i < successors.size(); ++i) {
+      const Successor& s = successors[i];
       const double g = node.g + s.cost;
-      KeyTable::Slot& seen = table.at(problem.key(s.state));
+      KeyTable::Slot& seen = table.at(keys[i]);
       if (seen.g <= g) continue;
       const double h = problem.heuristic(s.state);
       if (g + h >= options.prune_at) continue;
       seen.g = g;
       seen.closed = false;  // reached more cheaply than when it was expanded: expand it again
       nodes.push_back({s.state, static_cast<std::int64_t>(top.node), s.action, g, h});
-      push({priority(g, h), h, nodes.size() - 1});
+      push({priority(g, h), h, nodes.size() - 1, keys[i]});
     }
   }
   result.reached_goal = goal != SIZE_MAX;
