@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "planning/obstacle_enclosure.hpp"
 #include "planning_problems.hpp"
 #include "search_plugin.hpp"
 
@@ -70,10 +71,14 @@ int main(int argc, char** argv) {
   std::vector<double> greedy_ratios;
   std::printf("| # | domain | distance m | obstacles | A* ms | A* expansions | reached | ARA* ms | greedy ms | greedy/A* cost |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  int enclosed = 0;  // goals that `plan` reports unreachable without a search (obstacle_enclosure.hpp)
   for (unsigned i = 0; i < problems; ++i) {
     planning_problems::Generated g = planning_problems::generate(seed, i, clearance, max_distance);
     g.spec.lattice_table = lattice;
     const PlanningDomain& domain = domains.at(g.domain);
+    enclosed += findEnclosure({g.spec.start.x_m, g.spec.start.y_m}, {g.spec.goal.x_m, g.spec.goal.y_m},
+                              g.spec.position_tolerance_m, g.spec.obstacles, g.spec.obstacle_clearance_m)
+                    .enclosed;
     std::map<std::string, SearchResult> results;
     for (std::size_t k = 0; k < searches.size(); ++k) {
       const auto made = std::chrono::steady_clock::now();
@@ -106,6 +111,8 @@ int main(int argc, char** argv) {
                 cut, unreachable, median(ms), *std::max_element(ms.begin(), ms.end()), median(expansions),
                 *std::max_element(expansions.begin(), expansions.end()), median(setup), *std::max_element(setup.begin(), setup.end()));
   }
+  std::printf("\nGoals enclosed by the obstacles' clearances (plan reports them unreachable without a search): %d of %u\n",
+              enclosed, problems);
   // Exactness, on problems small enough for a search without a heuristic (as the tests do).
   for (unsigned i = 0; checked < static_cast<int>(checks) && i < 50 * checks; ++i) {
     planning_problems::Generated g = planning_problems::generate(seed + 1000, i, clearance, 0.5);

@@ -1,6 +1,7 @@
 # Planning: domains, the planning problem, plan jobs, plan execution with replanning, and the
 # plan's pictures.
 skillforge_kernel_layer(planning
+  obstacle_enclosure.cpp
   plan_lattice_table.cpp
   plan_execution.cpp
   plan_job.cpp

@@ -6,6 +6,7 @@
 
 #include "core/config_file.hpp"
 #include "core/plugin_objects.hpp"
+#include "planning/obstacle_enclosure.hpp"
 
 namespace skillforge::kernel {
 namespace {
@@ -156,6 +157,18 @@ std::string stopReason(const SearchResult& r, const SearchLimits& limits) {
   return "no sequence of the domain's actions reaches the goal within the tolerances (every reachable state was tried)";
 }
 
+std::string enclosedReason(const Enclosure& e, const PlanningSpec& spec) {
+  std::ostringstream text;
+  text << "the goal is enclosed: the obstacles at";
+  for (std::size_t k = 0; k < e.ring.size(); ++k) {
+    const PlanPoint& o = spec.obstacles[e.ring[k]];
+    text << (k ? ", " : " ") << "(" << o.x_m << ", " << o.y_m << ")";
+  }
+  text << " with obstacleClearance = " << spec.obstacle_clearance_m
+       << " m close every way between the start and it; move the goal or lower the clearance";
+  return text.str();
+}
+
 // JSON has no infinity: null says "none" (no obstacle) or "unknown" (greedy's bound).
 nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 
@@ -169,12 +182,16 @@ PlanOutcome PlanJob::plan(const PlanningSpec& spec) const {
   PlanOutcome out;
   const auto made = std::chrono::steady_clock::now();
   PlanningProblem problem(domain_, spec);
+  const Enclosure enclosure = findEnclosure({spec.start.x_m, spec.start.y_m}, {spec.goal.x_m, spec.goal.y_m},
+                                            problem.positionTolerance_m(), spec.obstacles, spec.obstacle_clearance_m);
   out.setup_ms = millisecondsSince(made);
   const auto started = std::chrono::steady_clock::now();
-  const SearchResult result = method_->solve(problem, limits_);
+  SearchResult result;
+  if (enclosure.enclosed) result.states.push_back(problem.initial());  // no search: the plan stays put
+  else result = method_->solve(problem, limits_);
   out.planning_time_ms = millisecondsSince(started);
   out.reached_goal = result.reached_goal;
-  out.stop_reason = result.reached_goal ? "" : stopReason(result, limits_);
+  out.stop_reason = enclosure.enclosed ? enclosedReason(enclosure, spec) : result.reached_goal ? "" : stopReason(result, limits_);
   out.expanded = result.expansions;
   out.cost = result.cost;
   out.suboptimality_bound = result.suboptimality_bound;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_expect.hpp"
+#include "planning/obstacle_enclosure.hpp"
 #include "planning/plan_job.hpp"
 #include "planning_problems.hpp"
 #include "run_command.hpp"
@@ -166,6 +167,54 @@ TEST(PlanCommand, AGoalInsideTheClearanceIsRefused) {
   const auto dir = testDir();
   expectOneLineError(runSkillforge("plan '" + planFile(dir, "obstacles = ( [1.5, 0.4] );\nobstacleClearance = 0.5;\n") + "'"), 2,
                      {"plan.cfg:3: the goal is 0.4 m from the obstacle at", "inside obstacleClearance = 0.5 m"});
+}
+
+// Four obstacles round (3, 0), 0.5 m from it and 0.71 m from each other.
+const std::vector<PlanPoint> kRing = {{3.0, 0.5}, {3.0, -0.5}, {3.5, 0.0}, {2.5, 0.0}};
+
+TEST(ObstacleEnclosure, ClearancesThatOverlapAllRoundTheGoalEncloseIt) {
+  const Enclosure e = findEnclosure({0, 0}, {3, 0}, 0.2, kRing, 0.45);
+  EXPECT_TRUE(e.enclosed);
+  EXPECT_EQ(e.ring.size(), 4u);
+  // The other way round: a start inside the ring, the goal outside.
+  EXPECT_TRUE(findEnclosure({3, 0}, {0, 0}, 0.2, kRing, 0.45).enclosed);
+}
+
+TEST(ObstacleEnclosure, AGapOrAGoalRegionReachingOutIsNoEnclosure) {
+  // 0.34 m each leaves gaps of 0.71 - 0.68 = 0.03 m between the discs: a path of the plane passes.
+  EXPECT_FALSE(findEnclosure({0, 0}, {3, 0}, 0.2, kRing, 0.34).enclosed);
+  // Start and goal in the same pocket; a goal region reaching past the ring.
+  EXPECT_FALSE(findEnclosure({3.05, 0.0}, {2.95, 0.0}, 0.05, kRing, 0.45).enclosed);
+  EXPECT_FALSE(findEnclosure({0, 0}, {3, 0}, 1.0, kRing, 0.45).enclosed);
+  // Three in a row overlap but ring nothing; two clusters apart; no clearance.
+  EXPECT_FALSE(findEnclosure({0, 0}, {3, 0.6}, 0.1, {{2.5, 0.0}, {3.0, 0.0}, {3.5, 0.0}}, 0.45).enclosed);
+  EXPECT_FALSE(findEnclosure({0, 0}, {3, 0}, 0.2, {{3.0, 0.5}, {3.5, 0.0}, {3.0, -3.5}, {2.5, -3.0}}, 0.45).enclosed);
+  EXPECT_FALSE(findEnclosure({0, 0}, {3, 0}, 0.2, kRing, 0.0).enclosed);
+}
+
+TEST(ObstacleEnclosure, AStartInsideAClearanceIsNeverCalledEnclosed) {
+  // It may only move away, and which way it can go is the search's to find.
+  EXPECT_FALSE(findEnclosure({3.0, 0.2}, {0, 0}, 0.2, kRing, 0.45).enclosed);
+}
+
+// What the search cannot prove (the lattice is unbounded), the set-up does: no expansion, the
+// reason in the JSON, exit 0.
+TEST(PlanCommand, AnEnclosedGoalIsReportedWithoutASearch) {
+  const auto dir = testDir();
+  const auto file = writeConfig(dir, "plan.cfg",
+                                "domain = \"" + domainFile("domain_II.cfg") + "\";\nstart = { x = 0.0; y = 0.0; };\n"
+                                "goal = { x = 3.0; y = 0.0; };\nobstacles = ( [3.0, 0.5], [3.0, -0.5], [3.5, 0.0], [2.5, 0.0] );\n"
+                                "obstacleClearance = 0.45;\n");
+  const auto r = runSkillforge("plan '" + file + "' --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(plan["reached_goal"].get<bool>());
+  EXPECT_EQ(plan["expanded"].get<int>(), 0);
+  EXPECT_TRUE(plan["actions"].empty());
+  EXPECT_NE(plan["stop_reason"].get<std::string>().find("the goal is enclosed: the obstacles at (3, 0.5), (3, -0.5), (3.5, 0), "
+                                                        "(2.5, 0) with obstacleClearance = 0.45 m"),
+            std::string::npos)
+      << plan["stop_reason"];
 }
 
 }  // namespace
