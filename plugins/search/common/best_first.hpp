@@ -118,8 +118,9 @@ inline SearchResult bestFirst(SearchProblem& problem, const SearchLimits& limits
 
   const StateId start = problem.initial();
   nodes.push_back({start, -1, 0, 0.0, problem.heuristic(start)});
-  push({priority(0.0, nodes[0].h), nodes[0].h, 0, problem.key(start)});
-  table.at(problem.key(start)).g = 0.0;
+  const std::uint64_t start_key = problem.key(start);
+  push({priority(0.0, nodes[0].h), nodes[0].h, 0, start_key});
+  table.at(start_key).g = 0.0;
 
   SearchResult result;
   result.stop = SearchStop::Exhausted;
