@@ -1,9 +1,10 @@
 // Planner on many problems: a seeded generator (tests/support/planning_problems.hpp) makes
 // random starts, goals and obstacle sets on the field in domains I and II; each search plugin
-// solves each at its defaults (limits.maxExpansions = 100000, no wall-clock limit), and A*'s
-// cost is checked against a uniform-cost search on small problems of the same generator.
+// solves each at its defaults (limits.maxExpansions = 100000, or --max-expansions; no wall-clock
+// limit), and A*'s cost is checked against a uniform-cost search on small problems of the same
+// generator.
 //   ./build/bin/skillforge_bench_planner_problems [--problems 40] [--seed 1] [--clearance 0.3]
-//       [--max-distance 0 (anywhere on the field)] [--checks 6] [--lattice]
+//       [--max-distance 0 (anywhere on the field)] [--checks 6] [--lattice] [--max-expansions N]
 // --lattice adds the lattice table's bound to the heuristic (PlanningSpec::lattice_table); the
 // set-up column is then mostly the tables' making (once per domain, tolerance and heading
 // offset in the process, so the first problems pay it).
@@ -48,12 +49,14 @@ int main(int argc, char** argv) {
   unsigned checks = 6;
   double clearance = 0.3, max_distance = 0;
   bool lattice = false;
+  SearchLimits limits;  // the plan configs' defaults: 100000 expansions, no time limit
   app.add_option("--problems", problems);
   app.add_option("--seed", seed);
   app.add_option("--clearance", clearance);
   app.add_option("--max-distance", max_distance, "goals at most this far from the start, m (0: anywhere on the field)");
   app.add_option("--checks", checks, "small problems on which A* is checked against uniform-cost search");
   app.add_flag("--lattice", lattice, "the heuristic adds the lattice table's bound");
+  app.add_option("--max-expansions", limits.max_expansions, "each search's limit (limits.maxExpansions)");
   CLI11_PARSE(app, argc, argv);
 
   PluginRegistry registry({std::filesystem::path(SKILLFORGE_PLUGIN_DIR)});
@@ -64,7 +67,6 @@ int main(int argc, char** argv) {
   for (const char* d : {"domain_I.cfg", "domain_II.cfg"})
     domains.emplace(d, PlanningDomain::read(std::string(SKILLFORGE_SOURCE_DIR) + "/domains/" + d));
 
-  const SearchLimits limits;  // the plan configs' defaults: 100000 expansions, no time limit
   std::map<std::string, std::vector<Row>> rows;
   int checked = 0, equal = 0;
   double worst_ratio = 1;  // greedy's cost / A*'s
