@@ -123,6 +123,7 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
                           ? headingDifference(spec.start.theta_deg, spec.goal.theta_deg) / slowest_turn
                           : 0.0;
   reference_time_s_ = std::max(walk + turn, 1.0);
+  switch_cost_ = normalizedCost(spec.switch_cost_s, reference_time_s_);
   position_tolerance_m_ = std::max(spec.position_tolerance_m, spec.adaptive_fraction * start_distance_m_);
   if (spec_.key_position_m <= 0) spec_.key_position_m = position_tolerance_m_ / 2;
   if (spec_.key_orientation_deg <= 0) spec_.key_orientation_deg = spec.orientation_tolerance_deg / 2;
@@ -139,6 +140,7 @@ PlanningProblem::PlanningProblem(const PlanningDomain& domain, const PlanningSpe
     if (it == classes.end()) it = classes.insert(classes.end(), follows);
     // With a switch cost the cost of what follows depends on the last action itself.
     follow_class_.push_back(spec.switch_cost_s > 0 ? last + 1 : it - classes.begin());
+    allowed_class_.push_back(it - classes.begin());
   }
   if (spec.lattice_table && spec.heuristic == PlanHeuristic::Time && !spec.ball_goal) {
     // Tolerances rounded up, so that adaptive ones share tables: a wider goal only lowers the
@@ -209,6 +211,19 @@ void PlanningProblem::successors(StateId id, std::vector<Successor>& out) {
     const double cost = normalizedCost(a.time_s + (switches ? spec_.switch_cost_s : 0.0), reference_time_s_) +
                         spec_.obstacle_weight *
                             obstaclesPenalty({next.agent.x_m, next.agent.y_m}, spec_.obstacles, spec_.obstacle_radius_m);
+    next.g = s.g + cost;
+    // With a switch cost the key keeps the last action, so one pose is searched once per last
+    // action. But a state whose g is at least the switch cost above another's at the same pose,
+    // with the same actions allowed next, can do nothing the other cannot do as cheaply (any
+    // first action costs the other at most one switch more, and after it they are alike): it
+    // is not made at all. With exact state identity that loses no plan (tested).
+    if (spec_.switch_cost_s > 0 && spec_.prune_dominated) {
+      const auto [least, fresh] = least_g_.try_emplace(dominanceKey(next), next.g);
+      if (!fresh) {
+        if (next.g >= least->second + switch_cost_ - 1e-12) continue;
+        least->second = std::min(least->second, next.g);
+      }
+    }
     states_.push_back(next);
     out.push_back({static_cast<StateId>(states_.size() - 1), static_cast<ActionId>(k), cost});
   }
@@ -325,18 +340,26 @@ bool PlanningProblem::isGoal(StateId id) {
   return true;
 }
 
-std::uint64_t PlanningProblem::key(StateId id) {
-  const State& s = states_[id];
+// The state's cells at the key's resolution (pose and ball), and a class of last actions.
+std::uint64_t PlanningProblem::cellKey(const State& s, std::int64_t last_class) const {
   auto cell = [](double v, double size) { return static_cast<std::int64_t>(std::floor(v / size)); };
   std::uint64_t h = 1469598103934665603ULL;
   for (const std::int64_t v : {cell(s.agent.x_m, spec_.key_position_m), cell(s.agent.y_m, spec_.key_position_m),
                                cell(s.agent.theta_deg + 180, spec_.key_orientation_deg),
-                               cell(s.ball.x_m, spec_.key_position_m), cell(s.ball.y_m, spec_.key_position_m),
-                               follow_class_[std::size_t(s.last_action + 1)]}) {
+                               cell(s.ball.x_m, spec_.key_position_m), cell(s.ball.y_m, spec_.key_position_m), last_class}) {
     h ^= static_cast<std::uint64_t>(v) + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
     h *= 1099511628211ULL;
   }
   return h;
+}
+
+std::uint64_t PlanningProblem::dominanceKey(const State& s) const {
+  return cellKey(s, allowed_class_[std::size_t(s.last_action + 1)]);
+}
+
+std::uint64_t PlanningProblem::key(StateId id) {
+  const State& s = states_[id];
+  return cellKey(s, follow_class_[std::size_t(s.last_action + 1)]);
 }
 
 }  // namespace skillforge::kernel

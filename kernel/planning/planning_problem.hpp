@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "planning/plan_lattice_table.hpp"
@@ -48,6 +49,10 @@ struct PlanningSpec {
   // walks fall (on the server's twin 2% of the changes fell, 0.5% of the repeats), so a plan
   // may pay a little time for fewer of them. Never lowers a cost, so A*'s plans stay the cheapest.
   double switch_cost_s = 0;
+  // With a switch cost: states dominated by another at the same key, whose last action allows
+  // the same next actions, at least the switch cost cheaper, are not made (below). Tests turn
+  // it off to check that it loses nothing.
+  bool prune_dominated = true;
   PlanHeuristic heuristic = PlanHeuristic::Time;
   // With heuristic Time: also the lattice table's bound (plan_lattice_table.hpp), made once per
   // process for each domain, tolerance and heading offset (0.05-0.5 s each), so off by default.
@@ -79,6 +84,7 @@ class PlanningProblem final : public SearchProblem {
     PlanPose agent;
     PlanPoint ball;
     std::int32_t last_action = -1;  // -1: none yet
+    double g = 0;                   // the cost of the path that made this state
   };
 
   PlanningProblem(const PlanningDomain& domain, const PlanningSpec& spec);
@@ -111,6 +117,10 @@ class PlanningProblem final : public SearchProblem {
   // Seconds at least to walk `distance_m` towards the goal and end within the heading
   // tolerance, when walking fast means facing a certain way (below).
   double walkAndTurnTime_s(const State& s, double distance_m) const;
+  // The state's cells at the key's resolution, with a class of last actions: key() uses
+  // follow_class_, dominanceKey() allowed_class_ (the key without the switch cost's split).
+  std::uint64_t cellKey(const State& s, std::int64_t last_class) const;
+  std::uint64_t dominanceKey(const State& s) const;
 
   const PlanningDomain& domain_;
   PlanningSpec spec_;
@@ -126,6 +136,9 @@ class PlanningProblem final : public SearchProblem {
   // By last action (+1; 0 = none): which actions may follow it, as a class. Two states that
   // differ only in a last action of the same class have the same future: one key.
   std::vector<std::int64_t> follow_class_;
+  std::vector<std::int64_t> allowed_class_;  // the same, without the switch cost's split
+  std::unordered_map<std::uint64_t, double> least_g_;  // the least g made, per dominance key
+  double switch_cost_ = 0;                              // in the costs' units
   double start_distance_m_ = 1;
   // The lattice's cost-to-go near the goal (heuristic Time; null when the domain has none), and
   // the goal's heading as the rotation into its frame, where the table is.

@@ -169,6 +169,34 @@ TEST(PlanCommand, AGoalInsideTheClearanceIsRefused) {
                      {"plan.cfg:3: the goal is 0.4 m from the obstacle at", "inside obstacleClearance = 0.5 m"});
 }
 
+// With a switch cost the problem does not make a state that another at the same pose, allowing
+// the same next actions, beats by the switch cost or more. With exact state identity that loses
+// nothing: A* with it finds the cost of a uniform-cost search without it, on fewer expansions.
+TEST(GeneratedProblems, PruningStatesDominatedUnderASwitchCostLosesNoPlan) {
+  PluginRegistry registry({fs::path(kPluginDir)});
+  const auto astar = searchPlugin(registry, "astar");
+  int checked = 0;
+  for (unsigned i = 0; checked < 6 && i < 200; ++i) {
+    planning_problems::Generated g = planning_problems::generate(11, i, 0.3, 0.5);
+    g.spec.switch_cost_s = 0.5;
+    g.spec.key_position_m = 1e-4, g.spec.key_orientation_deg = 1e-3, g.spec.obstacle_weight = 0;
+    const PlanningDomain domain = PlanningDomain::read(domainFile(g.domain));
+    PlanningProblem pruned(domain, g.spec);
+    SearchLimits limits;
+    limits.max_expansions = 300000;
+    const SearchResult with = astar->solve(pruned, limits);
+    if (!with.reached_goal || with.cost > 1.0) continue;
+    g.spec.prune_dominated = false;
+    PlanningProblem whole(domain, g.spec), for_ucs(domain, g.spec);
+    const SearchResult without = astar->solve(whole, limits);
+    EXPECT_NEAR(with.cost, planning_problems::uniformCostSearch(for_ucs, 2000000), 1e-9) << "problem " << i;
+    EXPECT_NEAR(with.cost, without.cost, 1e-9) << "problem " << i;
+    EXPECT_LE(with.expansions, without.expansions) << "problem " << i;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
 // Four obstacles round (3, 0), 0.5 m from it and 0.71 m from each other.
 const std::vector<PlanPoint> kRing = {{3.0, 0.5}, {3.0, -0.5}, {3.5, 0.0}, {2.5, 0.0}};
 
