@@ -177,7 +177,8 @@ TEST(RealServer, APlanIsWalkedToTheGoal) {
 // The thesis's experiment 4 (7.3 m past two obstacles, domain II) on the server as a match starts
 // it: the agent beamed about 1 cm / 2 deg off (simspark_beam_noise.cfg), seeds 1-8, two at a
 // time. Each run repeats exactly with its seed, but whether a run reaches the goal is a draw of
-// a chaotic walk: over seeds 1-48 the shipped walks reach it in 32 of 48 (3 of these 8), and the
+// a chaotic walk: over seeds 1-96 the shipped walks and planner reach it in 67 of 96 (7 of these
+// 8; with the planner before, 64 of 96 and 3 of these 8), and the
 // noise-free run is one more draw (docs/walking.md, "Plans on the server"). So this test catches a
 // broken chain (planning, execution, replanning on the server), not a change of odds, which
 // bench/plan_odds.sh measures: at least 3 of the 8 reach the goal without a fall (at the measured
