@@ -145,9 +145,8 @@ ExecutionOutcome PlanExecutor::execute(std::uint64_t seed, const CycleObserver& 
           plan_step = 0;
         }
         if (plan.actions.empty()) {
-          out.failure = plan.stop_reason.empty() || plan.stop_reason.rfind("limits.", 0) == 0
-                            ? "the planner finds no action that brings the agent nearer to the goal"
-                            : "the planner: " + plan.stop_reason;
+          out.failure = "the planner finds no action that brings the agent nearer to the goal" +
+                        (plan.stop_reason.empty() ? std::string() : " (" + plan.stop_reason + ")");
           break;
         }
         std::vector<std::unique_ptr<Skill>> next;
